@@ -1,0 +1,284 @@
+#include "fahv/config/yaml_reader.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace fahv::config {
+
+namespace {
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) {
+    if (!out.empty()) out += ", ";
+    out += s;
+  }
+  return out;
+}
+
+// Strict number parsing: the whole scalar must be a number (YAML's .inf and
+// .nan spellings included, so that they can be rejected as non-finite).
+std::optional<double> parse_number(const std::string& text) {
+  if (text == ".inf" || text == ".Inf" || text == ".INF" || text == "+.inf") {
+    return HUGE_VAL;
+  }
+  if (text == "-.inf" || text == "-.Inf" || text == "-.INF") return -HUGE_VAL;
+  if (text == ".nan" || text == ".NaN" || text == ".NAN") return std::nan("");
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+std::string describe(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "<null>";
+  if (n.IsScalar()) return n.Scalar();
+  if (n.IsSequence()) return "<sequence>";
+  return "<map>";
+}
+
+Section::Section(std::string file, std::string prefix, YAML::Node node)
+    : file_(std::move(file)),
+      prefix_(std::move(prefix)),
+      node_(std::move(node)),
+      used_(std::make_shared<std::set<std::string>>()) {}
+
+Section Section::load_file(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) {
+    throw ConfigError(file.string() + ": cannot open the file for reading");
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return from_string(buffer.str(), file.string());
+}
+
+Section Section::from_string(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(name + ": not valid YAML at line " + std::to_string(e.mark.line + 1) +
+                      ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (!root.IsMap()) {
+    throw ConfigError(name + ": the top level must be a mapping of keys to values");
+  }
+  return Section(name, "", root);
+}
+
+std::string Section::path(const std::string& key) const {
+  return prefix_.empty() ? key : prefix_ + "." + key;
+}
+
+bool Section::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+std::vector<std::string> Section::keys() const {
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+void Section::fail(const std::string& key, const std::string& value,
+                   const std::string& expected) const {
+  throw ConfigError(file_ + ": key '" + path(key) + "' = '" + value + "': expected " + expected);
+}
+
+void Section::fail(const std::string& key, const std::string& message) const {
+  throw ConfigError(file_ + ": key '" + path(key) + "': " + message);
+}
+
+YAML::Node Section::require(const std::string& key, const std::string& expected) const {
+  used_->insert(key);
+  const YAML::Node n = node_[key];
+  if (!n) {
+    throw ConfigError(file_ + ": missing key '" + path(key) + "' (expected " + expected + ")");
+  }
+  return n;
+}
+
+void Section::mark_used(const std::string& key) const { used_->insert(key); }
+
+Section Section::section(const std::string& key) const {
+  const YAML::Node n = require(key, "a mapping");
+  if (!n.IsMap()) fail(key, describe(n), "a mapping of keys to values");
+  return Section(file_, path(key), n);
+}
+
+std::optional<Section> Section::optional_section(const std::string& key) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return std::nullopt;
+  }
+  return section(key);
+}
+
+double Section::scalar_number(const std::string& key, const YAML::Node& n,
+                              const std::string& expected) const {
+  if (!n.IsScalar()) fail(key, describe(n), expected);
+  const auto v = parse_number(n.Scalar());
+  if (!v) fail(key, n.Scalar(), expected);
+  if (!std::isfinite(*v)) fail(key, n.Scalar(), expected + " (the value is not finite)");
+  return *v;
+}
+
+double Section::number(const std::string& key) const {
+  const std::string expected = "a finite number";
+  return scalar_number(key, require(key, expected), expected);
+}
+
+double Section::positive(const std::string& key) const {
+  const std::string expected = "a positive finite number";
+  const double v = scalar_number(key, require(key, expected), expected);
+  if (!(v > 0.0)) fail(key, node_[key].Scalar(), expected);
+  return v;
+}
+
+double Section::non_negative(const std::string& key) const {
+  const std::string expected = "a non-negative finite number";
+  const double v = scalar_number(key, require(key, expected), expected);
+  if (!(v >= 0.0)) fail(key, node_[key].Scalar(), expected);
+  return v;
+}
+
+double Section::number_or(const std::string& key, double fallback) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return fallback;
+  }
+  return number(key);
+}
+
+double Section::positive_or(const std::string& key, double fallback) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return fallback;
+  }
+  return positive(key);
+}
+
+std::int64_t Section::integer(const std::string& key) const {
+  const std::string expected = "an integer";
+  const YAML::Node n = require(key, expected);
+  if (!n.IsScalar()) fail(key, describe(n), expected);
+  const std::string& text = n.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
+    fail(key, text, expected);
+  }
+  return v;
+}
+
+std::int64_t Section::integer_or(const std::string& key, std::int64_t fallback) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return fallback;
+  }
+  return integer(key);
+}
+
+bool Section::boolean(const std::string& key) const {
+  const std::string expected = "true or false";
+  const YAML::Node n = require(key, expected);
+  if (!n.IsScalar()) fail(key, describe(n), expected);
+  const std::string& t = n.Scalar();
+  if (t == "true" || t == "True" || t == "TRUE") return true;
+  if (t == "false" || t == "False" || t == "FALSE") return false;
+  fail(key, t, expected);
+}
+
+bool Section::boolean_or(const std::string& key, bool fallback) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return fallback;
+  }
+  return boolean(key);
+}
+
+std::string Section::string(const std::string& key) const {
+  const std::string expected = "a string";
+  const YAML::Node n = require(key, expected);
+  if (!n.IsScalar()) fail(key, describe(n), expected);
+  return n.Scalar();
+}
+
+std::string Section::string_or(const std::string& key, const std::string& fallback) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return fallback;
+  }
+  return string(key);
+}
+
+std::string Section::choice(const std::string& key, const std::vector<std::string>& choices) const {
+  const std::string expected = "one of: " + join(choices);
+  const YAML::Node n = require(key, expected);
+  if (!n.IsScalar()) fail(key, describe(n), expected);
+  for (const auto& c : choices) {
+    if (n.Scalar() == c) return c;
+  }
+  fail(key, n.Scalar(), expected);
+}
+
+std::vector<double> Section::numbers(const std::string& key, std::optional<std::size_t> size) const {
+  const std::string expected =
+      size ? "a sequence of " + std::to_string(*size) + " finite numbers"
+           : "a sequence of finite numbers";
+  const YAML::Node n = require(key, expected);
+  if (!n.IsSequence()) fail(key, describe(n), expected);
+  if (size && n.size() != *size) {
+    fail(key, "<sequence of " + std::to_string(n.size()) + ">", expected);
+  }
+  std::vector<double> out;
+  out.reserve(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node item = n[i];
+    const std::string item_key = key + "[" + std::to_string(i) + "]";
+    out.push_back(scalar_number(item_key, item, "a finite number"));
+  }
+  return out;
+}
+
+Eigen::MatrixXd Section::matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols) const {
+  const std::string expected = "a " + std::to_string(rows) + "x" + std::to_string(cols) +
+                               " matrix as a sequence of rows";
+  const YAML::Node n = require(key, expected);
+  if (!n.IsSequence() || static_cast<Eigen::Index>(n.size()) != rows) {
+    fail(key, describe(n), expected);
+  }
+  Eigen::MatrixXd out(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const YAML::Node row = n[static_cast<std::size_t>(i)];
+    const std::string row_key = key + "[" + std::to_string(i) + "]";
+    if (!row.IsSequence() || static_cast<Eigen::Index>(row.size()) != cols) {
+      fail(row_key, describe(row), "a row of " + std::to_string(cols) + " finite numbers");
+    }
+    for (Eigen::Index j = 0; j < cols; ++j) {
+      out(i, j) = scalar_number(row_key + "[" + std::to_string(j) + "]",
+                                row[static_cast<std::size_t>(j)], "a finite number");
+    }
+  }
+  return out;
+}
+
+void Section::finish() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!used_->count(key)) {
+      std::vector<std::string> known(used_->begin(), used_->end());
+      throw ConfigError(file_ + ": unknown key '" + path(key) + "' (known keys here: " +
+                        join(known) + ")");
+    }
+  }
+}
+
+}  // namespace fahv::config

@@ -1,0 +1,1 @@
+# (populated by a later stage)

@@ -1,0 +1,36 @@
+# Tests mirror the library layout. Labels: unit (one process, fast),
+# integration (real solvers, files or tools across modules), e2e (several
+# processes over DDS). Each multi-process test gets its own DDS domain id.
+include(GoogleTest)
+
+set(FAHV_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# fahv_add_gtest(name SOURCES ... DEPS ... LABEL unit|integration|e2e [TIMEOUT s])
+function(fahv_add_gtest name)
+  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main fahv_warnings)
+  target_compile_definitions(${name} PRIVATE
+    FAHV_CONFIG_DIR="${FAHV_CONFIG_DIR}"
+    FAHV_TEST_DATA_DIR="${FAHV_TEST_DATA_DIR}"
+    FAHV_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    FAHV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB fahv_test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/integration/*
+  ${CMAKE_CURRENT_SOURCE_DIR}/integration ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
+foreach(dir IN LISTS fahv_test_dirs)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

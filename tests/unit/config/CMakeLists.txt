@@ -1,0 +1,1 @@
+fahv_add_gtest(test_yaml_reader SOURCES yaml_reader_test.cpp DEPS fahv::config LABEL unit)

@@ -1,0 +1,6 @@
+# Command-line tools for people: reports, recording inspection, export, plots.
+foreach(tool model_report)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
+    add_subdirectory(${tool})
+  endif()
+endforeach()
