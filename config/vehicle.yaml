@@ -2,7 +2,7 @@
 # Every parameter has one key; its unit and provenance are in the comment.
 # Units are US customary per unit span: ft, slug, s, lbf, rad.
 # "CFM" = Parker, Serrani, Yurkovich, Bolender & Doman (2007), control-oriented model.
-# See ../shared/docs/method.md §1-2 (in the repository: docs/method.md mirror) for the derivations.
+# See docs/method.md §1-2 for the derivations.
 schema: fahvsim.vehicle/1
 
 mass_properties:

@@ -1,0 +1,2 @@
+# rosgraph_msgs/msg/Clock, as in ROS 2: simulated time, published on /clock.
+builtin_interfaces/Time clock
