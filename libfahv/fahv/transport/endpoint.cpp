@@ -1,0 +1,217 @@
+#include "fahv/transport/endpoint.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/rtps/common/InstanceHandle.h>
+
+namespace fahv::transport {
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace detail {
+
+void MatchSet::update(const rtps::GUID_t& remote, int current_count_change) {
+  std::lock_guard lock(mutex_);
+  if (current_count_change > 0) {
+    remotes_.insert(remote);
+  } else if (current_count_change < 0) {
+    remotes_.erase(remote);
+  }
+}
+
+std::size_t MatchSet::count() const {
+  std::lock_guard lock(mutex_);
+  return remotes_.size();
+}
+
+std::vector<rtps::GuidPrefix_t> MatchSet::participants() const {
+  std::lock_guard lock(mutex_);
+  std::vector<rtps::GuidPrefix_t> out;
+  for (const auto& guid : remotes_) out.push_back(guid.guidPrefix);
+  return out;
+}
+
+EndpointCore::EndpointCore(std::shared_ptr<ParticipantCore> participant, std::string topic_name, bool is_reader)
+    : participant_(std::move(participant)), topic_name_(std::move(topic_name)), is_reader_(is_reader) {}
+
+std::vector<std::string> EndpointCore::matched_peers() const {
+  std::set<std::string> names;
+  for (const auto& prefix : matches_.participants()) names.insert(participant_->peer_name(prefix));
+  return {names.begin(), names.end()};
+}
+
+namespace {
+std::string who(const ParticipantCore& p) {
+  return p.name() + " (DDS domain " + std::to_string(p.domain_id()) + ")";
+}
+}  // namespace
+
+// ---- writer -----------------------------------------------------------------
+
+class WriterCore::Listener : public dds::DataWriterListener {
+ public:
+  Listener(MatchSet& matches, const ParticipantCore& participant, const std::string& topic)
+      : matches_(matches), participant_(participant), topic_(topic) {}
+
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& status) override {
+    matches_.update(rtps::iHandle2GUID(status.last_subscription_handle), status.current_count_change);
+  }
+  void on_offered_incompatible_qos(dds::DataWriter*, const dds::OfferedIncompatibleQosStatus& status) override {
+    std::fprintf(stderr, "fahv::transport: %s: a reader of %s requested a QoS incompatible with this writer's (policy id %u).\n",
+                 who(participant_).c_str(), topic_.c_str(), static_cast<unsigned>(status.last_policy_id));
+  }
+
+ private:
+  MatchSet& matches_;
+  const ParticipantCore& participant_;
+  const std::string& topic_;
+};
+
+WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
+                       std::string_view type_name, QosProfile profile)
+    : EndpointCore(std::move(participant), std::string(topic_name), false),
+      listener_(std::make_unique<Listener>(matches_, *participant_, topic_name_)) {
+  dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
+  dds::StatusMask mask = dds::StatusMask::publication_matched() << dds::StatusMask::offered_incompatible_qos();
+  writer_ = participant_->publisher().create_datawriter(&topic, writer_qos(profile), listener_.get(), mask);
+  if (writer_ == nullptr) {
+    throw std::runtime_error("fahv::transport: " + who(*participant_) + " could not create a writer on " + topic_name_ +
+                             " (type " + std::string(type_name) + ", QoS profile " + std::string(to_string(profile)) +
+                             "): Fast DDS rejected the QoS or the topic.");
+  }
+}
+
+WriterCore::~WriterCore() {
+  writer_->set_listener(nullptr);
+  participant_->publisher().delete_datawriter(writer_);
+}
+
+void WriterCore::write(void* sample) {
+  const ReturnCode_t rc = writer_->write(sample, dds::HANDLE_NIL);
+  if (rc == ReturnCode_t::RETCODE_OK) return;
+  std::string reason;
+  if (rc == ReturnCode_t::RETCODE_TIMEOUT) {
+    reason = "timed out: a matched reader left every history slot unacknowledged (a reader that does not keep up)";
+  } else if (rc == ReturnCode_t::RETCODE_OUT_OF_RESOURCES) {
+    reason = "out of resources (history full)";
+  } else {
+    reason = "Fast DDS return code " + std::to_string(rc());
+  }
+  throw std::runtime_error("fahv::transport: " + who(*participant_) + " could not publish on " + topic_name_ + ": " +
+                           reason + ".");
+}
+
+// ---- reader -----------------------------------------------------------------
+
+class ReaderCore::Listener : public dds::DataReaderListener {
+ public:
+  Listener(MatchSet& matches, const ParticipantCore& participant, const std::string& topic,
+           std::function<void(dds::DataReader&)> on_data)
+      : matches_(matches), participant_(participant), topic_(topic), on_data_(std::move(on_data)) {}
+
+  void on_data_available(dds::DataReader* reader) override { on_data_(*reader); }
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) override {
+    matches_.update(rtps::iHandle2GUID(status.last_publication_handle), status.current_count_change);
+  }
+  void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& status) override {
+    std::fprintf(stderr, "fahv::transport: %s: a writer of %s offers a QoS incompatible with this reader's (policy id %u).\n",
+                 who(participant_).c_str(), topic_.c_str(), static_cast<unsigned>(status.last_policy_id));
+  }
+  void on_sample_lost(dds::DataReader*, const dds::SampleLostStatus& status) override {
+    std::fprintf(stderr, "fahv::transport: %s lost %d sample(s) on %s (total %d).\n", who(participant_).c_str(),
+                 status.total_count_change, topic_.c_str(), status.total_count);
+  }
+
+ private:
+  MatchSet& matches_;
+  const ParticipantCore& participant_;
+  const std::string& topic_;
+  std::function<void(dds::DataReader&)> on_data_;
+};
+
+ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
+                       std::string_view type_name, QosProfile profile,
+                       std::function<void(dds::DataReader&)> on_data)
+    : EndpointCore(std::move(participant), std::string(topic_name), true),
+      listener_(std::make_unique<Listener>(matches_, *participant_, topic_name_, std::move(on_data))) {
+  dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
+  dds::StatusMask mask = dds::StatusMask::data_available() << dds::StatusMask::subscription_matched()
+                         << dds::StatusMask::requested_incompatible_qos() << dds::StatusMask::sample_lost();
+  reader_ = participant_->subscriber().create_datareader(&topic, reader_qos(profile), listener_.get(), mask);
+  if (reader_ == nullptr) {
+    throw std::runtime_error("fahv::transport: " + who(*participant_) + " could not create a reader on " + topic_name_ +
+                             " (type " + std::string(type_name) + ", QoS profile " + std::string(to_string(profile)) +
+                             "): Fast DDS rejected the QoS or the topic.");
+  }
+}
+
+ReaderCore::~ReaderCore() {
+  reader_->set_listener(nullptr);
+  participant_->subscriber().delete_datareader(reader_);
+}
+
+}  // namespace detail
+
+// ---- wait_for_peers ---------------------------------------------------------
+
+namespace {
+
+std::string seconds_text(std::chrono::milliseconds d) {
+  std::ostringstream o;
+  o << static_cast<double>(d.count()) / 1000.0 << " s";
+  return o.str();
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+}  // namespace
+
+bool wait_for_peers(std::string_view node_name, std::initializer_list<std::reference_wrapper<const Endpoint>> endpoints,
+                    std::chrono::milliseconds timeout, std::size_t min_matches) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  auto all_matched = [&] {
+    return std::all_of(endpoints.begin(), endpoints.end(),
+                       [&](const Endpoint& e) { return e.matched_count() >= min_matches; });
+  };
+  while (!all_matched()) {
+    if (stop_requested()) return false;
+    if (std::chrono::steady_clock::now() >= deadline) {
+      std::string message;
+      for (const Endpoint& e : endpoints) {
+        const std::size_t n = e.matched_count();
+        if (n >= min_matches) continue;
+        const std::vector<std::string> matched = e.matched_peers();
+        std::vector<std::string> missing;
+        for (const auto& peer : e.expected_peers()) {
+          if (std::find(matched.begin(), matched.end(), peer) == matched.end()) missing.push_back(peer);
+        }
+        const char* what = e.is_reader() ? "publisher" : "subscriber";
+        std::string sentence = std::string(node_name) + ": ";
+        if (n == 0) {
+          sentence += std::string("no ") + what + " matched on " + e.topic_name();
+        } else {
+          sentence += "only " + std::to_string(n) + " of " + std::to_string(min_matches) + " " + what + "s matched on " +
+                      e.topic_name() + " (matched: " + join(matched) + ")";
+        }
+        sentence += " after " + seconds_text(timeout) + " (missing: " + (missing.empty() ? "unknown" : join(missing)) +
+                    ").";
+        message += (message.empty() ? "" : " ") + sentence;
+      }
+      throw std::runtime_error(message);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+}  // namespace fahv::transport

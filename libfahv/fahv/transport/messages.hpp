@@ -1,0 +1,43 @@
+#pragma once
+// The generated fahvsim message types and, per type, its PubSubType and topic.
+#include "builtin_interfaces/msg/Time.h"
+#include "builtin_interfaces/msg/TimePubSubTypes.h"
+#include "fahv_msgs/msg/Control.h"
+#include "fahv_msgs/msg/ControlPubSubTypes.h"
+#include "fahv_msgs/msg/PlantState.h"
+#include "fahv_msgs/msg/PlantStatePubSubTypes.h"
+#include "fahv_msgs/msg/Reference.h"
+#include "fahv_msgs/msg/ReferencePubSubTypes.h"
+#include "rosgraph_msgs/msg/Clock.h"
+#include "rosgraph_msgs/msg/ClockPubSubTypes.h"
+
+#include "fahv/transport/topics.hpp"
+
+namespace fahv::transport {
+
+// MessageTraits<T>::PubSubType, ::topic (the fahvsim topic carrying T).
+template <class T>
+struct MessageTraits;
+
+template <>
+struct MessageTraits<fahv_msgs::msg::PlantState> {
+  using PubSubType = fahv_msgs::msg::PlantStatePubSubType;
+  static constexpr TopicInfo topic = topic::plant_state;
+};
+template <>
+struct MessageTraits<fahv_msgs::msg::Reference> {
+  using PubSubType = fahv_msgs::msg::ReferencePubSubType;
+  static constexpr TopicInfo topic = topic::reference;
+};
+template <>
+struct MessageTraits<fahv_msgs::msg::Control> {
+  using PubSubType = fahv_msgs::msg::ControlPubSubType;
+  static constexpr TopicInfo topic = topic::control;
+};
+template <>
+struct MessageTraits<rosgraph_msgs::msg::Clock> {
+  using PubSubType = rosgraph_msgs::msg::ClockPubSubType;
+  static constexpr TopicInfo topic = topic::clock;
+};
+
+}  // namespace fahv::transport

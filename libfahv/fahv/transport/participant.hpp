@@ -1,0 +1,137 @@
+#pragma once
+// RAII DDS participant of one fahvsim node: the participant name is the node
+// name, the participant lease is short so that a peer killed with SIGKILL is
+// reported lost within ~1-2 s, and a participant listener keeps the map from
+// remote participant GUID prefixes to names (used to say which peer is missing).
+//
+// Endpoints (endpoint.hpp) keep the participant's core alive: the DDS
+// participant is deleted after the last of the Participant and its endpoints.
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/common/GuidPrefix_t.hpp>
+
+#include "fahv/transport/topics.hpp"
+
+namespace fahv::transport {
+
+struct PeerEvent {
+  enum class Kind {
+    discovered,  // a remote participant appeared
+    removed,     // it left cleanly (deleted its participant)
+    dropped,     // its lease expired: crashed, killed or disconnected
+  };
+  Kind kind;
+  std::string name;         // remote participant name (= node name)
+  std::string guid_prefix;  // "01.0f.xx...."
+};
+std::string_view to_string(PeerEvent::Kind kind);
+
+struct ParticipantOptions {
+  // A remote participant that has not announced itself for `lease` is dropped.
+  std::chrono::milliseconds lease{1000};
+  std::chrono::milliseconds announcement_period{200};
+};
+
+namespace detail {
+
+// Shared state of a participant; endpoints hold a shared_ptr to it.
+class ParticipantCore {
+ public:
+  ParticipantCore(int domain_id, std::string node_name, const ParticipantOptions& options);
+  ~ParticipantCore();
+  ParticipantCore(const ParticipantCore&) = delete;
+  ParticipantCore& operator=(const ParticipantCore&) = delete;
+
+  const std::string& name() const { return name_; }
+  int domain_id() const { return domain_id_; }
+  eprosima::fastdds::dds::DomainParticipant& participant() { return *participant_; }
+  eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
+  eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
+
+  // The topic `dds_name` with type `type_name` (one of the registered types),
+  // created on first use. Throws if the name is used with another type.
+  eprosima::fastdds::dds::Topic& topic(std::string_view dds_name, std::string_view type_name, QosProfile profile);
+
+  // Name of a remote participant, "<unknown participant PREFIX>" if not known.
+  std::string peer_name(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
+
+  void set_peer_callback(std::function<void(const PeerEvent&)> callback);
+  std::vector<std::string> known_peers() const;
+  std::vector<std::string> lost_peers() const;
+  bool wait_peer(std::string_view name, bool lost, std::chrono::steady_clock::time_point deadline) const;
+
+  void on_peer(PeerEvent::Kind kind, const eprosima::fastrtps::rtps::GuidPrefix_t& prefix, std::string name);
+
+ private:
+  class Listener;
+  struct Peer {
+    std::string name;
+    bool alive = true;
+  };
+
+  std::string name_;
+  int domain_id_;
+  mutable std::mutex peers_mutex_;
+  mutable std::condition_variable peers_cv_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, Peer> peers_;
+  std::function<void(const PeerEvent&)> callback_;
+
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex topics_mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*, std::less<>> topics_;
+};
+
+}  // namespace detail
+
+class Participant {
+ public:
+  // Creates the DDS participant (name = node_name) on `domain_id`, its
+  // publisher and subscriber, and registers every fahvsim message type.
+  // Throws std::runtime_error naming the node and domain on failure.
+  Participant(int domain_id, std::string node_name, ParticipantOptions options = {});
+  Participant(Participant&&) noexcept = default;
+  Participant& operator=(Participant&&) noexcept = default;
+  ~Participant() = default;
+
+  const std::string& name() const { return core_->name(); }
+  int domain_id() const { return core_->domain_id(); }
+
+  // Called from a Fast DDS thread on every discovered / removed / dropped
+  // remote participant: keep it short and thread-safe.
+  void set_peer_callback(std::function<void(const PeerEvent&)> callback) { core_->set_peer_callback(std::move(callback)); }
+  // Names of the remote participants currently alive.
+  std::vector<std::string> known_peers() const { return core_->known_peers(); }
+  // Names of the remote participants that were removed or dropped and have
+  // not come back (a peer with the same name that reappears is alive again).
+  std::vector<std::string> lost_peers() const { return core_->lost_peers(); }
+  // Wait until a peer named `name` is lost / discovered; false on timeout.
+  bool wait_peer_lost(std::string_view name, std::chrono::steady_clock::duration timeout) const {
+    return core_->wait_peer(name, true, std::chrono::steady_clock::now() + timeout);
+  }
+  bool wait_peer_discovered(std::string_view name, std::chrono::steady_clock::duration timeout) const {
+    return core_->wait_peer(name, false, std::chrono::steady_clock::now() + timeout);
+  }
+
+  const std::shared_ptr<detail::ParticipantCore>& core() const { return core_; }
+
+ private:
+  std::shared_ptr<detail::ParticipantCore> core_;
+};
+
+}  // namespace fahv::transport

@@ -1,0 +1,135 @@
+#include "fahv/transport/qos.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace fahv::transport {
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+struct Settings {
+  bool reliable;
+  bool keep_all;
+  std::int32_t depth;        // KEEP_LAST depth (ignored with KEEP_ALL)
+  std::int32_t max_samples;  // resource limits
+};
+
+Settings settings(QosProfile profile) {
+  switch (profile) {
+    case QosProfile::lockstep:
+      return {true, true, 1, kLockstepMaxSamples};
+    case QosProfile::clock:
+      return {false, false, 1, 1};
+  }
+  throw std::invalid_argument("fahv::transport: unknown QoS profile.");
+}
+
+eprosima::fastrtps::Duration_t to_duration(std::chrono::nanoseconds d) {
+  const auto s = std::chrono::duration_cast<std::chrono::seconds>(d);
+  return eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(s.count()),
+                         static_cast<std::uint32_t>((d - s).count()));
+}
+
+template <class Qos>
+void apply_common(Qos& q, const Settings& s) {
+  q.reliability().kind = s.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+  q.history().kind = s.keep_all ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = s.depth;
+  q.resource_limits().max_samples = s.max_samples;
+  q.resource_limits().max_instances = 1;  // unkeyed types: one instance
+  q.resource_limits().max_samples_per_instance = s.max_samples;
+  q.resource_limits().allocated_samples = s.max_samples;
+  q.deadline().period = eprosima::fastrtps::c_TimeInfinite;
+  q.lifespan().duration = eprosima::fastrtps::c_TimeInfinite;
+  q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
+  q.liveliness().announcement_period = eprosima::fastrtps::c_TimeInfinite;
+  q.ownership().kind = dds::SHARED_OWNERSHIP_QOS;
+  q.data_sharing().automatic();
+  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
+}
+
+}  // namespace
+
+std::string_view to_string(QosProfile profile) {
+  switch (profile) {
+    case QosProfile::lockstep: return "lockstep";
+    case QosProfile::clock: return "clock";
+  }
+  return "unknown";
+}
+
+dds::TopicQos topic_qos(QosProfile profile) {
+  const Settings s = settings(profile);
+  dds::TopicQos q = dds::TOPIC_QOS_DEFAULT;
+  q.reliability().kind = s.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+  q.history().kind = s.keep_all ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = s.depth;
+  q.resource_limits().max_samples = s.max_samples;
+  q.resource_limits().max_instances = 1;
+  q.resource_limits().max_samples_per_instance = s.max_samples;
+  q.resource_limits().allocated_samples = s.max_samples;
+  return q;
+}
+
+dds::DataWriterQos writer_qos(QosProfile profile) {
+  const Settings s = settings(profile);
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  apply_common(q, s);
+  // A full KEEP_ALL history blocks write() this long before it fails.
+  q.reliability().max_blocking_time = to_duration(kLockstepMaxBlocking);
+  q.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  return q;
+}
+
+dds::DataReaderQos reader_qos(QosProfile profile) {
+  const Settings s = settings(profile);
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  apply_common(q, s);
+  return q;
+}
+
+std::string describe_qos(QosProfile profile) {
+  const Settings s = settings(profile);
+  std::ostringstream o;
+  o << "reliability: " << (s.reliable ? "reliable" : "best effort") << "\n"
+    << "durability: volatile\n"
+    << "history: "
+    << (s.keep_all ? "keep all, bounded by resource limits" : "keep last " + std::to_string(s.depth)) << "\n"
+    << "resource limits: max_samples " << s.max_samples << ", max_instances 1, max_samples_per_instance "
+    << s.max_samples << ", preallocated\n";
+  if (s.reliable && s.keep_all) {
+    o << "max blocking time: " << kLockstepMaxBlocking.count()
+      << " s (publish fails when a reader leaves every slot unacknowledged that long)\n";
+  }
+  o << "deadline: infinite\n"
+    << "lifespan: infinite\n"
+    << "liveliness: automatic, lease infinite (peer loss: participant lease 1 s)\n"
+    << "data-sharing: automatic (bounded types; used between processes on one host)\n"
+    << "memory policy: preallocated\n"
+    << "publish mode: synchronous\n";
+  return o.str();
+}
+
+std::string offered_qos_profiles_yaml(QosProfile profile) {
+  const Settings s = settings(profile);
+  // rmw enums: history 1 keep_last, 2 keep_all; reliability 1 reliable,
+  // 2 best_effort; durability 1 transient_local, 2 volatile; liveliness 1 automatic.
+  const char* infinite = "    sec: 9223372036\n    nsec: 854775807\n";
+  std::ostringstream o;
+  o << "- history: " << (s.keep_all ? 2 : 1) << "\n"
+    << "  depth: " << (s.keep_all ? 0 : s.depth) << "\n"
+    << "  reliability: " << (s.reliable ? 1 : 2) << "\n"
+    << "  durability: 2\n"
+    << "  deadline:\n" << infinite
+    << "  lifespan:\n" << infinite
+    << "  liveliness: 1\n"
+    << "  liveliness_lease_duration:\n" << infinite
+    << "  avoid_ros_namespace_conventions: false\n";
+  return o.str();
+}
+
+}  // namespace fahv::transport

@@ -1,0 +1,56 @@
+#pragma once
+// Every QoS setting of every fahvsim topic, explicit (Fast DDS defaults differ
+// from ROS 2's and between writer and reader).
+//
+// lockstep (state, reference, control)
+//   reliable, volatile, KEEP_ALL bounded by resource limits (max_samples =
+//   kLockstepMaxSamples), writer blocks up to kLockstepMaxBlocking when every
+//   slot holds an unacknowledged sample. Why KEEP_ALL rather than KEEP_LAST n:
+//   a KEEP_LAST writer silently overwrites samples a slow reader (the recorder)
+//   has not acknowledged yet; KEEP_ALL turns a lagging reader into back-pressure
+//   on the writer (publish() blocks, then fails with a timeout error), so every
+//   reader that keeps up gets every sample and a reader that does not is
+//   reported instead of losing data. The bound keeps memory preallocated,
+//   which data-sharing needs.
+// clock (/clock)
+//   best effort, volatile, keep last 1 (rmw_qos_profile_clock).
+// both
+//   deadline and lifespan infinite, liveliness AUTOMATIC with infinite lease
+//   (peer loss is detected through the participant lease, participant.hpp),
+//   data-sharing AUTO (used between processes of this host when the type is
+//   bounded: all fahvsim types are), PREALLOCATED memory policy, synchronous
+//   publish mode (write() serializes and hands the sample to the transport in
+//   the calling thread: no extra thread wake-up per hop).
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/qos/TopicQos.hpp>
+
+#include "fahv/transport/topics.hpp"
+
+namespace fahv::transport {
+
+inline constexpr std::int32_t kLockstepMaxSamples = 256;
+inline constexpr std::chrono::seconds kLockstepMaxBlocking{5};
+
+eprosima::fastdds::dds::TopicQos topic_qos(QosProfile profile);
+eprosima::fastdds::dds::DataWriterQos writer_qos(QosProfile profile);
+eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile);
+
+// One line per setting, for the README table and log output.
+std::string describe_qos(QosProfile profile);
+
+// The writer QoS as rosbag2 records it in `offered_qos_profiles` (MCAP channel
+// metadata, rosbag2 "humble" YAML: a list with one map per publisher; enums as
+// rmw integers, infinite durations as RMW_DURATION_INFINITE, i.e. sec
+// 9223372036 / nsec 854775807).
+std::string offered_qos_profiles_yaml(QosProfile profile);
+
+// Short name: "lockstep" / "clock".
+std::string_view to_string(QosProfile profile);
+
+}  // namespace fahv::transport

@@ -1,0 +1,58 @@
+#pragma once
+// The topics of fahvsim: DDS names (what goes on the wire), ROS names (what
+// `ros2 topic list` and MCAP channels show), type names and publishers.
+// Header-only, no Fast DDS dependency.
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace fahv::transport {
+
+// Which QoS profile a topic uses (see qos.hpp).
+enum class QosProfile {
+  lockstep,  // state, reference, control: reliable, lossless
+  clock,     // /clock: best effort, keep last 1, as ROS 2
+};
+
+struct TopicInfo {
+  std::string_view dds_name;   // "rt/fahv/plant/state"
+  std::string_view ros_name;   // "/fahv/plant/state"
+  std::string_view ros_type;   // "fahv_msgs/msg/PlantState"
+  std::string_view dds_type;   // "fahv_msgs::msg::dds_::PlantState_"
+  std::string_view publisher;  // node that publishes it, "plant_node"
+  QosProfile qos;
+};
+
+namespace node {
+inline constexpr std::string_view plant = "plant_node";
+inline constexpr std::string_view reference = "reference_node";
+inline constexpr std::string_view controller = "controller_node";
+inline constexpr std::string_view recorder = "recorder_node";
+}  // namespace node
+
+namespace topic {
+inline constexpr TopicInfo plant_state{
+    "rt/fahv/plant/state", "/fahv/plant/state", "fahv_msgs/msg/PlantState",
+    "fahv_msgs::msg::dds_::PlantState_", node::plant, QosProfile::lockstep};
+inline constexpr TopicInfo reference{
+    "rt/fahv/reference", "/fahv/reference", "fahv_msgs/msg/Reference",
+    "fahv_msgs::msg::dds_::Reference_", node::reference, QosProfile::lockstep};
+inline constexpr TopicInfo control{
+    "rt/fahv/control", "/fahv/control", "fahv_msgs/msg/Control",
+    "fahv_msgs::msg::dds_::Control_", node::controller, QosProfile::lockstep};
+inline constexpr TopicInfo clock{
+    "rt/clock", "/clock", "rosgraph_msgs/msg/Clock",
+    "rosgraph_msgs::msg::dds_::Clock_", node::plant, QosProfile::clock};
+
+inline constexpr std::array<TopicInfo, 4> all{plant_state, reference, control, clock};
+}  // namespace topic
+
+// Looks a topic up by its DDS or its ROS name.
+constexpr std::optional<TopicInfo> find_topic(std::string_view name) {
+  for (const TopicInfo& t : topic::all) {
+    if (t.dds_name == name || t.ros_name == name) return t;
+  }
+  return std::nullopt;
+}
+
+}  // namespace fahv::transport

@@ -1,0 +1,9 @@
+#pragma once
+// Everything of fahv::transport in one include.
+#include "fahv/transport/conversions.hpp"
+#include "fahv/transport/endpoint.hpp"
+#include "fahv/transport/messages.hpp"
+#include "fahv/transport/participant.hpp"
+#include "fahv/transport/qos.hpp"
+#include "fahv/transport/signals.hpp"
+#include "fahv/transport/topics.hpp"

@@ -1,0 +1,281 @@
+// fahv::transport over real DDS. Each test uses its own domain id (110-119) so
+// that it can run in parallel with other tests.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "fahv/transport/transport.hpp"
+
+extern char** environ;
+
+using namespace fahv::transport;
+using namespace std::chrono_literals;
+using fahv_msgs::msg::Control;
+using fahv_msgs::msg::PlantState;
+using fahv_msgs::msg::Reference;
+using rosgraph_msgs::msg::Clock;
+
+namespace {
+
+// A child process that is SIGKILLed and reaped when the guard goes, whatever
+// the test did (assertion failures included).
+class ChildProcess {
+ public:
+  explicit ChildProcess(std::vector<std::string> args) {
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const int rc = posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ);
+    if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
+  }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+  ~ChildProcess() { kill_and_reap(); }
+  pid_t pid() const { return pid_; }
+  // SIGKILL, then waitpid; returns the wait status.
+  int kill_and_reap() {
+    if (pid_ <= 0) return status_;
+    ::kill(pid_, SIGKILL);
+    while (::waitpid(pid_, &status_, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+    return status_;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = 0;
+};
+
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+template <class A>
+bool same_array_bits(const A& a, const A& b) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!same_bits(a[i], b[i])) return false;
+  }
+  return true;
+}
+
+// Doubles that a lossy path would change: NaN payload, -0, denormal, extremes.
+double tricky(int i) {
+  switch (i % 8) {
+    case 0: return std::bit_cast<double>(std::uint64_t{0x7ff8dead0000beefULL});  // NaN with payload
+    case 1: return -0.0;
+    case 2: return std::numeric_limits<double>::denorm_min();
+    case 3: return std::numeric_limits<double>::max();
+    case 4: return -std::numeric_limits<double>::infinity();
+    case 5: return 1.0 / 3.0;
+    case 6: return std::nextafter(1.0, 2.0);
+    default: return -12345.678901234567 * i;
+  }
+}
+
+template <class T>
+void expect_round_trip(int domain, const T& sent, bool best_effort_retry = false) {
+  Participant pub(domain, "test_pub_node");
+  Participant sub(domain, "test_sub_node");
+  Writer<T> writer(pub);
+  Reader<T> reader(sub);
+  ASSERT_TRUE(wait_for_peers("test", {writer, reader}, 10s));
+  EXPECT_EQ(reader.matched_peers(), std::vector<std::string>{"test_pub_node"});
+  EXPECT_EQ(writer.matched_peers(), std::vector<std::string>{"test_sub_node"});
+  T got;
+  bool received = false;
+  for (int attempt = 0; attempt < (best_effort_retry ? 50 : 1) && !received; ++attempt) {
+    writer.publish(sent);
+    received = reader.wait_take(got, 2s);
+  }
+  ASSERT_TRUE(received) << "no sample received on " << reader.topic_name();
+  // Compare serialized bytes (every field, bit for bit) and the fields themselves.
+  typename MessageTraits<T>::PubSubType type;
+  std::vector<char> a(type.m_typeSize), b(type.m_typeSize);
+  eprosima::fastrtps::rtps::SerializedPayload_t pa(type.m_typeSize), pb(type.m_typeSize);
+  ASSERT_TRUE(type.serialize(const_cast<T*>(&sent), &pa));
+  ASSERT_TRUE(type.serialize(&got, &pb));
+  ASSERT_EQ(pa.length, pb.length);
+  EXPECT_EQ(std::memcmp(pa.data, pb.data, pa.length), 0);
+}
+
+}  // namespace
+
+TEST(TransportRoundTrip, PlantState) {
+  PlantState s;
+  s.stamp(to_time(12.345678901));
+  s.step(0xfedcba9876543210ULL);
+  s.t(12.345678901);
+  for (int i = 0; i < 9; ++i) s.x()[i] = tricky(i);
+  s.y() = {tricky(9), tricky(10)};
+  s.u() = {tricky(11), tricky(12)};
+  s.status(2);
+  Participant pub(110, "test_pub_node");
+  Participant sub(110, "test_sub_node");
+  Writer<PlantState> writer(pub);
+  Reader<PlantState> reader(sub);
+  ASSERT_TRUE(wait_for_peers("test", {writer, reader}, 10s));
+  writer.publish(s);
+  PlantState g;
+  ASSERT_TRUE(reader.wait_take(g, 2s));
+  EXPECT_EQ(g.stamp().sec(), s.stamp().sec());
+  EXPECT_EQ(g.stamp().nanosec(), s.stamp().nanosec());
+  EXPECT_EQ(g.step(), s.step());
+  EXPECT_TRUE(same_bits(g.t(), s.t()));
+  EXPECT_TRUE(same_array_bits(g.x(), s.x()));
+  EXPECT_TRUE(same_array_bits(g.y(), s.y()));
+  EXPECT_TRUE(same_array_bits(g.u(), s.u()));
+  EXPECT_EQ(g.status(), s.status());
+  EXPECT_FALSE(reader.try_take(g)) << "exactly one sample expected";
+}
+
+TEST(TransportRoundTrip, Reference) {
+  Reference r;
+  r.stamp(to_time(0.02));
+  r.step(1);
+  r.t(0.02);
+  r.r() = {tricky(3), tricky(4)};
+  for (int i = 0; i < 9; ++i) r.xm()[i] = tricky(i + 1);
+  r.command() = {tricky(0), tricky(7)};
+  expect_round_trip(111, r);
+  Participant pub(111, "p2"), sub(111, "s2");
+  Writer<Reference> w(pub);
+  Reader<Reference> rd(sub);
+  ASSERT_TRUE(wait_for_peers("test", {w, rd}, 10s));
+  w.publish(r);
+  Reference g;
+  ASSERT_TRUE(rd.wait_take(g, 2s));
+  EXPECT_EQ(g.step(), r.step());
+  EXPECT_TRUE(same_bits(g.t(), r.t()));
+  EXPECT_TRUE(same_array_bits(g.r(), r.r()));
+  EXPECT_TRUE(same_array_bits(g.xm(), r.xm()));
+  EXPECT_TRUE(same_array_bits(g.command(), r.command()));
+}
+
+TEST(TransportRoundTrip, Control) {
+  Control c;
+  c.stamp(to_time(3.5));
+  c.step(175);
+  c.t(3.5);
+  c.u() = {tricky(5), tricky(1)};
+  c.s() = {tricky(2), tricky(0)};
+  c.rho_hat(tricky(6));
+  set_controller_name(c, "asmc_hu2012");
+  expect_round_trip(112, c);
+  Participant pub(112, "p2"), sub(112, "s2");
+  Writer<Control> w(pub);
+  Reader<Control> rd(sub);
+  ASSERT_TRUE(wait_for_peers("test", {w, rd}, 10s));
+  w.publish(c);
+  Control g;
+  ASSERT_TRUE(rd.wait_take(g, 2s));
+  EXPECT_EQ(g.step(), c.step());
+  EXPECT_TRUE(same_array_bits(g.u(), c.u()));
+  EXPECT_TRUE(same_array_bits(g.s(), c.s()));
+  EXPECT_TRUE(same_bits(g.rho_hat(), c.rho_hat()));
+  EXPECT_EQ(g.controller(), c.controller());
+  EXPECT_EQ(get_controller_name(g), "asmc_hu2012");
+}
+
+TEST(TransportRoundTrip, Clock) {
+  Clock c;
+  c.clock(to_time(1e6 + 0.123456789));
+  expect_round_trip(113, c, /*best_effort_retry=*/true);
+}
+
+TEST(TransportLockstep, KeepAllDeliversABurstInOrder) {
+  Participant pub(114, "burst_pub"), sub(114, "burst_sub");
+  Writer<PlantState> writer(pub);
+  Reader<PlantState> reader(sub);
+  ASSERT_TRUE(wait_for_peers("test", {writer, reader}, 10s));
+  constexpr std::uint64_t n = 200;  // < kLockstepMaxSamples: no blocking
+  PlantState s;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    s.step(k);
+    writer.publish(s);
+  }
+  for (std::uint64_t k = 0; k < n; ++k) {
+    PlantState g;
+    ASSERT_TRUE(reader.wait_take(g, 2s)) << "sample " << k << " of " << n << " missing";
+    EXPECT_EQ(g.step(), k);
+  }
+}
+
+TEST(TransportPeers, WaitForPeersNamesTheMissingPublisher) {
+  Participant p(115, "controller_node");
+  Reader<Reference> reader(p);
+  try {
+    wait_for_peers("controller_node", {reader}, 300ms);
+    FAIL() << "wait_for_peers should have thrown";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(),
+                 "controller_node: no publisher matched on rt/fahv/reference after 0.3 s (missing: reference_node).");
+  }
+}
+
+TEST(TransportPeers, KilledPeerIsReportedLostWithinLease) {
+  constexpr int domain = 116;
+  Participant parent(domain, "test_parent_node");
+  std::vector<PeerEvent> events;
+  std::mutex events_mutex;
+  parent.set_peer_callback([&](const PeerEvent& e) {
+    std::lock_guard lock(events_mutex);
+    events.push_back(e);
+  });
+  Reader<PlantState> reader(parent);
+  reader.set_expected_peers({"helper_node"});
+
+  ChildProcess child({FAHV_PEER_HELPER, std::to_string(domain), "helper_node"});
+  ASSERT_TRUE(wait_for_peers("test_parent_node", {reader}, 20s));
+  PlantState s;
+  ASSERT_TRUE(reader.wait_take(s, 5s)) << "the helper published nothing";
+  EXPECT_EQ(reader.matched_peers(), std::vector<std::string>{"helper_node"});
+  EXPECT_EQ(parent.known_peers(), std::vector<std::string>{"helper_node"});
+  EXPECT_TRUE(parent.lost_peers().empty());
+
+  const auto killed_at = std::chrono::steady_clock::now();
+  const int status = child.kill_and_reap();
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  ASSERT_TRUE(parent.wait_peer_lost("helper_node", 2500ms)) << "the killed peer was not reported lost within 2.5 s";
+  const double detected_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  std::printf("killed peer reported lost after %.3f s\n", detected_s);
+  EXPECT_EQ(parent.lost_peers(), std::vector<std::string>{"helper_node"});
+  EXPECT_TRUE(parent.known_peers().empty());
+  {
+    std::lock_guard lock(events_mutex);
+    ASSERT_GE(events.size(), 2u);
+    EXPECT_EQ(events.front().kind, PeerEvent::Kind::discovered);
+    EXPECT_EQ(events.front().name, "helper_node");
+    EXPECT_EQ(events.back().kind, PeerEvent::Kind::dropped);
+    EXPECT_EQ(events.back().name, "helper_node");
+  }
+  // A SIGKILLed writer leaves its data-sharing segment behind (what `fastdds
+  // shm clean` removes); remove the helper's, named by its GUID prefix.
+  std::string prefix;
+  {
+    std::lock_guard lock(events_mutex);
+    prefix = events.back().guid_prefix;
+  }
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/shm", ec)) {
+    if (e.path().filename().string().rfind("fast_datasharing_" + prefix, 0) == 0) std::filesystem::remove(e.path(), ec);
+  }
+  // The reader unmatches the dead writer too.
+  for (int i = 0; i < 100 && reader.matched_count() > 0; ++i) std::this_thread::sleep_for(20ms);
+  EXPECT_EQ(reader.matched_count(), 0u);
+}

@@ -1,0 +1,131 @@
+// fahv::transport without DDS traffic: QoS values, rosbag2 QoS YAML, conversions, topics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <csignal>
+
+#include "fahv/transport/transport.hpp"
+
+using namespace fahv::transport;
+namespace fdds = eprosima::fastdds::dds;
+
+TEST(TransportTopics, NamesFollowRos2Conventions) {
+  for (const TopicInfo& t : topic::all) {
+    EXPECT_EQ(t.dds_name, "rt" + std::string(t.ros_name));
+    const std::string ros_type(t.ros_type);
+    const auto a = ros_type.find('/'), b = ros_type.rfind('/');
+    EXPECT_EQ(t.dds_type, ros_type.substr(0, a) + "::msg::dds_::" + ros_type.substr(b + 1) + "_");
+    EXPECT_EQ(find_topic(t.dds_name)->ros_name, t.ros_name);
+    EXPECT_EQ(find_topic(t.ros_name)->dds_name, t.dds_name);
+  }
+  EXPECT_FALSE(find_topic("/nope").has_value());
+  EXPECT_EQ(topic::clock.publisher, node::plant);
+  EXPECT_EQ(topic::control.publisher, node::controller);
+}
+
+TEST(TransportTopics, RegisteredTypeNamesMatchTopics) {
+  EXPECT_EQ(fahv_msgs::msg::PlantStatePubSubType().getName(), topic::plant_state.dds_type);
+  EXPECT_EQ(fahv_msgs::msg::ReferencePubSubType().getName(), topic::reference.dds_type);
+  EXPECT_EQ(fahv_msgs::msg::ControlPubSubType().getName(), topic::control.dds_type);
+  EXPECT_EQ(rosgraph_msgs::msg::ClockPubSubType().getName(), topic::clock.dds_type);
+  EXPECT_EQ(std::string(builtin_interfaces::msg::TimePubSubType().getName()), "builtin_interfaces::msg::dds_::Time_");
+}
+
+TEST(TransportTypes, AreBoundedSoDataSharingApplies) {
+  EXPECT_TRUE(fahv_msgs::msg::PlantStatePubSubType().is_bounded());
+  EXPECT_TRUE(fahv_msgs::msg::ReferencePubSubType().is_bounded());
+  EXPECT_TRUE(fahv_msgs::msg::ControlPubSubType().is_bounded());
+  EXPECT_TRUE(rosgraph_msgs::msg::ClockPubSubType().is_bounded());
+  // Fixed CDR sizes: a sample's size is its type's (the 4-byte encapsulation aside).
+  EXPECT_EQ(fahv_msgs::msg::PlantState::getCdrSerializedSize(fahv_msgs::msg::PlantState()), 8u + 8 + 8 + 72 + 16 + 16 + 1);
+  EXPECT_EQ(fahv_msgs::msg::Control::getCdrSerializedSize(fahv_msgs::msg::Control()), 8u + 8 + 8 + 16 + 16 + 8 + 16);
+  EXPECT_GE(fahv_msgs::msg::PlantStatePubSubType().m_typeSize, 4u + 129u);
+}
+
+TEST(TransportQos, LockstepIsReliableVolatileKeepAllBounded) {
+  const auto w = writer_qos(QosProfile::lockstep);
+  const auto r = reader_qos(QosProfile::lockstep);
+  for (const auto* rel : {&w.reliability(), &r.reliability()}) EXPECT_EQ(rel->kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(w.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  EXPECT_EQ(r.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  EXPECT_EQ(w.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(r.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(w.resource_limits().max_samples, kLockstepMaxSamples);
+  EXPECT_EQ(r.resource_limits().max_samples, kLockstepMaxSamples);
+  EXPECT_EQ(w.publish_mode().kind, fdds::SYNCHRONOUS_PUBLISH_MODE);
+  EXPECT_EQ(w.data_sharing().kind(), fdds::DataSharingKind::AUTO);
+  EXPECT_EQ(w.endpoint().history_memory_policy, eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE);
+  EXPECT_EQ(w.reliability().max_blocking_time.seconds, kLockstepMaxBlocking.count());
+}
+
+TEST(TransportQos, ClockIsBestEffortKeepLast1) {
+  const auto w = writer_qos(QosProfile::clock);
+  const auto r = reader_qos(QosProfile::clock);
+  EXPECT_EQ(w.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(r.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(w.history().depth, 1);
+  EXPECT_EQ(r.history().depth, 1);
+  EXPECT_EQ(w.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+}
+
+TEST(TransportQos, OfferedQosProfilesYamlIsRosbag2Style) {
+  const std::string lockstep = offered_qos_profiles_yaml(QosProfile::lockstep);
+  const std::string clock = offered_qos_profiles_yaml(QosProfile::clock);
+  EXPECT_EQ(lockstep.rfind("- history: 2\n  depth: 0\n  reliability: 1\n  durability: 2\n", 0), 0u) << lockstep;
+  EXPECT_EQ(clock.rfind("- history: 1\n  depth: 1\n  reliability: 2\n  durability: 2\n", 0), 0u) << clock;
+  for (const char* key : {"deadline:", "lifespan:", "liveliness: 1", "liveliness_lease_duration:",
+                          "avoid_ros_namespace_conventions: false", "sec: 9223372036", "nsec: 854775807"}) {
+    EXPECT_NE(lockstep.find(key), std::string::npos) << key;
+  }
+  EXPECT_NE(describe_qos(QosProfile::lockstep).find("reliability: reliable"), std::string::npos);
+  EXPECT_NE(describe_qos(QosProfile::clock).find("keep last 1"), std::string::npos);
+}
+
+TEST(TransportConversions, ToTime) {
+  auto t = to_time(12.5);
+  EXPECT_EQ(t.sec(), 12);
+  EXPECT_EQ(t.nanosec(), 500000000u);
+  t = to_time(0.0);
+  EXPECT_EQ(t.sec(), 0);
+  EXPECT_EQ(t.nanosec(), 0u);
+  t = to_time(0.9999999999);  // rounds up to the next second
+  EXPECT_EQ(t.sec(), 1);
+  EXPECT_EQ(t.nanosec(), 0u);
+  t = to_time(-0.25);
+  EXPECT_EQ(t.sec(), -1);
+  EXPECT_EQ(t.nanosec(), 750000000u);
+  t = to_time(1234.001);
+  EXPECT_EQ(t.sec(), 1234);
+  EXPECT_NEAR(static_cast<double>(t.nanosec()), 1e6, 1.0);
+  EXPECT_NEAR(to_seconds(to_time(98.765432)), 98.765432, 1e-9);
+  EXPECT_THROW(to_time(std::nan("")), std::out_of_range);
+  EXPECT_THROW(to_time(1e12), std::out_of_range);
+}
+
+TEST(TransportConversions, ControllerName) {
+  fahv_msgs::msg::Control c;
+  set_controller_name(c, "asmc");
+  EXPECT_EQ(get_controller_name(c), "asmc");
+  EXPECT_EQ(c.controller()[4], 0);
+  EXPECT_EQ(c.controller()[15], 0);
+  set_controller_name(c, "sixteen_chars_ab");
+  EXPECT_EQ(get_controller_name(c), "sixteen_chars_ab");
+  set_controller_name(c, "lqr");  // shorter name clears the rest
+  EXPECT_EQ(get_controller_name(c), "lqr");
+  EXPECT_EQ(c.controller()[5], 0);
+  EXPECT_THROW(set_controller_name(c, "seventeen_chars_x"), std::invalid_argument);
+  EXPECT_THROW(set_controller_name(c, "tab\there"), std::invalid_argument);
+}
+
+TEST(TransportSignals, FlagCanBeSetAndCleared) {
+  install_stop_signals();
+  clear_stop();
+  EXPECT_FALSE(stop_requested());
+  std::raise(SIGTERM);
+  EXPECT_TRUE(stop_requested());
+  clear_stop();
+  std::raise(SIGINT);
+  EXPECT_TRUE(stop_requested());
+  clear_stop();
+}
