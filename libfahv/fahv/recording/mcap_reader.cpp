@@ -1,0 +1,304 @@
+#include "fahv/recording/mcap_reader.hpp"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <vector>
+
+#include "fahv/recording/byte_io.hpp"
+#include "fahv/recording/compression.hpp"
+#include "fahv/recording/crc32.hpp"
+
+namespace fahv::recording {
+namespace {
+
+constexpr std::uint64_t kFooterRecord = kRecordPrefix + 20;
+
+Schema parse_schema(ByteReader r) {
+  Schema s;
+  s.id = r.get<std::uint16_t>("schema.id");
+  s.name = r.str("schema.name");
+  s.encoding = r.str("schema.encoding");
+  s.data = r.str("schema.data");
+  return s;
+}
+
+Channel parse_channel(ByteReader r) {
+  Channel c;
+  c.id = r.get<std::uint16_t>("channel.id");
+  c.schema_id = r.get<std::uint16_t>("channel.schema_id");
+  c.topic = r.str("channel.topic");
+  c.message_encoding = r.str("channel.message_encoding");
+  ByteReader m(r.take(r.get<std::uint32_t>("channel.metadata"), "channel.metadata"));
+  while (m.remaining() > 0) {
+    std::string k = m.str("channel.metadata key");
+    c.metadata[k] = m.str("channel.metadata value");
+  }
+  return c;
+}
+
+MessageView parse_message(ByteReader r) {
+  MessageView v;
+  v.channel_id = r.get<std::uint16_t>("message.channel_id");
+  v.sequence = r.get<std::uint32_t>("message.sequence");
+  v.log_time = r.get<std::uint64_t>("message.log_time");
+  v.publish_time = r.get<std::uint64_t>("message.publish_time");
+  v.data = r.rest();
+  return v;
+}
+
+Statistics parse_statistics(ByteReader r) {
+  Statistics s;
+  s.message_count = r.get<std::uint64_t>("statistics.message_count");
+  s.schema_count = r.get<std::uint16_t>("statistics.schema_count");
+  s.channel_count = r.get<std::uint32_t>("statistics.channel_count");
+  s.attachment_count = r.get<std::uint32_t>("statistics.attachment_count");
+  s.metadata_count = r.get<std::uint32_t>("statistics.metadata_count");
+  s.chunk_count = r.get<std::uint32_t>("statistics.chunk_count");
+  s.message_start_time = r.get<std::uint64_t>("statistics.message_start_time");
+  s.message_end_time = r.get<std::uint64_t>("statistics.message_end_time");
+  ByteReader m(r.take(r.get<std::uint32_t>("statistics.channel_message_counts"), "statistics.channel_message_counts"));
+  while (m.remaining() > 0) {
+    const auto id = m.get<std::uint16_t>("channel_message_counts key");
+    s.channel_message_counts[id] = m.get<std::uint64_t>("channel_message_counts value");
+  }
+  return s;
+}
+
+std::string parse_chunk_index_compression(ByteReader r) {
+  r.take(32, "chunk_index times and offsets");
+  r.take(r.get<std::uint32_t>("chunk_index.message_index_offsets"), "chunk_index.message_index_offsets");
+  r.get<std::uint64_t>("chunk_index.message_index_length");
+  return r.str("chunk_index.compression");
+}
+
+void count_message(Statistics& s, const MessageView& m) {
+  if (s.message_count == 0) {
+    s.message_start_time = s.message_end_time = m.log_time;
+  } else {
+    s.message_start_time = std::min(s.message_start_time, m.log_time);
+    s.message_end_time = std::max(s.message_end_time, m.log_time);
+  }
+  ++s.message_count;
+  ++s.channel_message_counts[m.channel_id];
+}
+
+}  // namespace
+
+McapReader::McapReader(std::filesystem::path path, ReadMode mode) : path_(std::move(path)) {
+  const int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw McapError("Cannot open the MCAP file '" + path_.string() + "': " + std::strerror(errno) + ".");
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw McapError("Cannot read the MCAP file '" + path_.string() + "': not a regular file.");
+  }
+  size_ = static_cast<std::uint64_t>(st.st_size);
+  if (size_ > 0) {
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (p == MAP_FAILED) {
+      const int err = errno;
+      ::close(fd);
+      throw McapError("Cannot map the MCAP file '" + path_.string() + "': " + std::strerror(err) + ".");
+    }
+    map_ = static_cast<const std::byte*>(p);
+  }
+  ::close(fd);
+  summary_.file_size = size_;
+  if (size_ < sizeof kMcapMagic || std::memcmp(map_, kMcapMagic, sizeof kMcapMagic) != 0) {
+    if (map_ != nullptr) ::munmap(const_cast<std::byte*>(map_), size_);
+    throw McapError("The file '" + path_.string() + "' is not an MCAP file: it does not start with the MCAP magic bytes.");
+  }
+  try {
+    std::string why = "recovery was requested";
+    if (mode == ReadMode::automatic && read_summary_section(why)) return;
+    data_end_ = size_;
+    summary_ = McapSummary{};
+    summary_.file_size = size_;
+    summary_.source = why == "the footer has no summary section" ? SummarySource::scan : SummarySource::recovery;
+    summary_.recovery_reason = why;
+    scan(true, nullptr);
+    data_end_ = summary_.readable_bytes;
+  } catch (const std::exception& e) {
+    ::munmap(const_cast<std::byte*>(map_), size_);
+    map_ = nullptr;
+    throw McapError("Cannot read the MCAP file '" + path_.string() + "': " + e.what() + ".");
+  }
+}
+
+McapReader::~McapReader() {
+  if (map_ != nullptr) ::munmap(const_cast<std::byte*>(map_), size_);
+}
+
+std::span<const std::byte> McapReader::bytes(std::uint64_t offset, std::uint64_t size) const {
+  return {map_ + offset, static_cast<std::size_t>(size)};
+}
+
+bool McapReader::read_summary_section(std::string& why) {
+  const std::uint64_t min_size = 2 * sizeof kMcapMagic + kFooterRecord;
+  if (size_ < min_size) {
+    why = "the file is too short to hold a footer";
+    return false;
+  }
+  if (std::memcmp(map_ + size_ - 8, kMcapMagic, 8) != 0) {
+    why = "the file does not end with the MCAP magic bytes (no footer: the writer did not close it)";
+    return false;
+  }
+  const std::uint64_t footer = size_ - 8 - kFooterRecord;
+  ByteReader f(bytes(footer, kFooterRecord));
+  if (f.get<std::uint8_t>("footer.opcode") != static_cast<std::uint8_t>(Opcode::footer) ||
+      f.get<std::uint64_t>("footer.length") != 20) {
+    why = "the record before the trailing magic is not a footer";
+    return false;
+  }
+  const auto summary_start = f.get<std::uint64_t>("footer.summary_start");
+  const auto summary_offset_start = f.get<std::uint64_t>("footer.summary_offset_start");
+  const auto summary_crc = f.get<std::uint32_t>("footer.summary_crc");
+  if (summary_start == 0) {
+    why = "the footer has no summary section";
+    return false;
+  }
+  if (summary_start > footer || summary_offset_start > footer) {
+    why = "the footer's summary offsets point outside the file";
+    return false;
+  }
+  if (summary_crc != 0 && crc32(map_ + summary_start, footer + kRecordPrefix + 16 - summary_start) != summary_crc) {
+    why = "the summary CRC does not match";
+    return false;
+  }
+  const std::uint64_t end = summary_offset_start != 0 ? summary_offset_start : footer;
+  bool have_stats = false;
+  for (std::uint64_t pos = summary_start; pos < end;) {
+    if (pos + kRecordPrefix > end) {
+      why = "the summary section ends inside a record";
+      return false;
+    }
+    ByteReader p(bytes(pos, kRecordPrefix));
+    const auto op = static_cast<Opcode>(p.get<std::uint8_t>("opcode"));
+    const auto len = p.get<std::uint64_t>("length");
+    if (len > end - pos - kRecordPrefix) {
+      why = "a summary record runs past the summary section";
+      return false;
+    }
+    ByteReader r(bytes(pos + kRecordPrefix, len));
+    switch (op) {
+      case Opcode::schema: { Schema s = parse_schema(r); summary_.schemas[s.id] = s; break; }
+      case Opcode::channel: { Channel c = parse_channel(r); summary_.channels[c.id] = c; break; }
+      case Opcode::statistics: summary_.statistics = parse_statistics(r); have_stats = true; break;
+      case Opcode::chunk_index: ++summary_.chunk_compressions[parse_chunk_index_compression(r)]; break;
+      default: break;
+    }
+    pos += kRecordPrefix + len;
+  }
+  if (!have_stats) {
+    why = "the summary has no Statistics record";
+    summary_ = McapSummary{};
+    summary_.file_size = size_;
+    return false;
+  }
+  // Header (profile, library).
+  ByteReader h(bytes(8, std::min<std::uint64_t>(size_ - 8, kRecordPrefix)));
+  if (h.get<std::uint8_t>("header.opcode") == static_cast<std::uint8_t>(Opcode::header)) {
+    const auto len = h.get<std::uint64_t>("header.length");
+    if (len <= size_ - 8 - kRecordPrefix) {
+      ByteReader r(bytes(8 + kRecordPrefix, len));
+      summary_.profile = r.str("header.profile");
+      summary_.library = r.str("header.library");
+    }
+  }
+  summary_.source = SummarySource::summary;
+  summary_.readable_bytes = size_;
+  data_end_ = summary_start;
+  return true;
+}
+
+void McapReader::scan(bool build_summary, const std::function<void(const MessageView&)>* f) const {
+  McapSummary& s = summary_;
+  std::vector<std::byte> chunk;
+  std::uint64_t pos = sizeof kMcapMagic;
+  std::string stop;
+  auto on_inner = [&](Opcode op, ByteReader r) {
+    switch (op) {
+      case Opcode::schema:
+        if (build_summary) { Schema x = parse_schema(r); s.schemas[x.id] = x; }
+        break;
+      case Opcode::channel:
+        if (build_summary) { Channel x = parse_channel(r); s.channels[x.id] = x; }
+        break;
+      case Opcode::message: {
+        const MessageView m = parse_message(r);
+        if (build_summary) count_message(s.statistics, m);
+        if (f != nullptr) (*f)(m);
+        break;
+      }
+      default: break;
+    }
+  };
+  while (pos < data_end_) {
+    if (data_end_ - pos < kRecordPrefix) { stop = "the file ends inside a record prefix"; break; }
+    ByteReader p(bytes(pos, kRecordPrefix));
+    const auto op = static_cast<Opcode>(p.get<std::uint8_t>("opcode"));
+    const auto len = p.get<std::uint64_t>("length");
+    if (len > data_end_ - pos - kRecordPrefix) { stop = "the file ends inside a record"; break; }
+    ByteReader r(bytes(pos + kRecordPrefix, len));
+    if (op == Opcode::data_end || op == Opcode::footer) { pos = data_end_; break; }
+    if (op == Opcode::header && build_summary) {
+      s.profile = r.str("header.profile");
+      s.library = r.str("header.library");
+    } else if (op == Opcode::chunk) {
+      try {
+        r.get<std::uint64_t>("chunk.message_start_time");
+        r.get<std::uint64_t>("chunk.message_end_time");
+        const auto usize = r.get<std::uint64_t>("chunk.uncompressed_size");
+        const auto ucrc = r.get<std::uint32_t>("chunk.uncompressed_crc");
+        const std::string comp = r.str("chunk.compression");
+        const auto csize = r.get<std::uint64_t>("chunk.records");
+        decompress(comp, r.take(csize, "chunk.records"), usize, chunk);
+        if (ucrc != 0 && crc32(chunk.data(), chunk.size()) != ucrc)
+          throw std::runtime_error("chunk CRC mismatch");
+        // Validate the chunk's record framing before delivering anything from it.
+        for (std::size_t q = 0; q < chunk.size();) {
+          ByteReader cp(std::span<const std::byte>(chunk).subspan(q));
+          cp.get<std::uint8_t>("opcode");
+          const auto clen = cp.get<std::uint64_t>("length");
+          if (clen > chunk.size() - q - kRecordPrefix) throw std::runtime_error("a record runs past its chunk");
+          q += kRecordPrefix + clen;
+        }
+        for (std::size_t q = 0; q < chunk.size();) {
+          ByteReader cp(std::span<const std::byte>(chunk).subspan(q));
+          const auto cop = static_cast<Opcode>(cp.get<std::uint8_t>("opcode"));
+          const auto clen = cp.get<std::uint64_t>("length");
+          on_inner(cop, ByteReader(std::span<const std::byte>(chunk).subspan(q + kRecordPrefix, clen)));
+          q += kRecordPrefix + clen;
+        }
+        if (build_summary) {
+          ++s.statistics.chunk_count;
+          ++s.chunk_compressions[comp];
+        }
+      } catch (const std::exception& e) {
+        if (s.source == SummarySource::summary) throw;
+        stop = std::string("the chunk at offset ") + std::to_string(pos) + " is corrupt (" + e.what() + ")";
+        break;
+      }
+    } else {
+      on_inner(op, r);
+    }
+    pos += kRecordPrefix + len;
+  }
+  if (build_summary) {
+    s.readable_bytes = pos;
+    s.statistics.schema_count = static_cast<std::uint16_t>(s.schemas.size());
+    s.statistics.channel_count = static_cast<std::uint32_t>(s.channels.size());
+    if (!stop.empty()) s.recovery_reason += "; scan stopped at byte " + std::to_string(pos) + ": " + stop;
+  }
+}
+
+void McapReader::for_each_message(const std::function<void(const MessageView&)>& f) const {
+  scan(false, &f);
+}
+
+}  // namespace fahv::recording

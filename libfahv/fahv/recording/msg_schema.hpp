@@ -1,0 +1,19 @@
+#pragma once
+// Builds the "ros2msg" MCAP schema text of a type from .msg files laid out as
+// <idl_dir>/<pkg>/msg/<Type>.msg: the type's text, then for every nested type
+// (depth first, each once) a line of 80 '=', "MSG: pkg/msg/Type" and its text,
+// as rosbag2 writes it.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace fahv::recording {
+
+// The repository's idl/ folder (compile definition FAHV_IDL_DIR).
+std::filesystem::path default_idl_dir();
+
+// type_name: "fahv_msgs/msg/PlantState" (or "fahv_msgs/PlantState").
+// Throws std::runtime_error naming the missing or unreadable .msg file.
+std::string build_ros2msg_schema(const std::filesystem::path& idl_dir, std::string_view type_name);
+
+}  // namespace fahv::recording
