@@ -1,0 +1,58 @@
+# fahvsim controller design: the inputs of synthesis_tool besides the vehicle
+# (method.md §3-6). Every key is required; unknown keys are errors.
+schema: fahvsim.design/1
+
+# Trim (method.md §3): level flight by default, theta = alpha + gamma, Q = 0, eta_dot = 0.
+trim:
+  h_ft: 85000.0           # ft, altitude (paper, Table 1)
+  V_ft_s: 7702.0808       # ft/s, speed (paper, Table 1)
+  gamma_deg: 0.0          # deg, flight-path angle
+  initial_guess:          # Ipopt start; the objective picks the root nearest to it
+    alpha_deg: 1.5
+    Phi: 0.25
+    delta_e_deg: 11.5
+  bounds:
+    alpha_deg: [-10.0, 10.0]
+    Phi: [0.01, 1.5]        # fuel-to-air ratio, -
+    delta_e_deg: [-30.0, 30.0]
+  residual_tolerance: 1.0e-9  # on ||Dx^-1 x_dot||_2, 1/s; the tool fails above it
+
+# Scaling x_bar = x ./ state, u_bar = u ./ input: typical magnitudes of each
+# deviation. The LQR, the LMI and every norm of the control law (Eq. 24) use
+# the scaled coordinates.
+scaling:
+  state:
+    h: 1000.0         # ft
+    V: 100.0          # ft/s
+    alpha: 0.01       # rad
+    theta: 0.01       # rad
+    Q: 0.01           # rad/s
+    eta1: 1.0         # -
+    eta1_dot: 10.0    # 1/s
+    eta2: 1.0         # -
+    eta2_dot: 10.0    # 1/s
+  input:
+    Phi: 0.1          # -
+    delta_e: 0.1      # rad
+
+# LQR of the reference model Am = A - B M (method.md §4): diagonal weights of
+# the scaled state and input, all positive.
+lqr:
+  state_weights: {h: 1.0, V: 1.0, alpha: 0.1, theta: 0.1, Q: 0.1, eta1: 0.01, eta1_dot: 0.01, eta2: 0.01, eta2_dot: 0.01}
+  input_weights: {Phi: 1.0, delta_e: 1.0}
+
+# Theorem 1 (method.md §5). r is the bound ||psi|| <= r ||e|| (scaled norm):
+# either an absolute number (r: 0.05) or a fraction of the certified margin
+# r* found by bisection (r: {fraction_of_margin: 0.5}, fraction in (0, 1)).
+lmi:
+  r: {fraction_of_margin: 0.5}
+  bisection:
+    initial_r: 1.0              # first r tried; doubled or halved to bracket r*
+    relative_tolerance: 1.0e-3  # stop when r_hi/r_lo - 1 is below this
+  feasibility_tolerance: 1.0e-7 # feasible iff margin t > tol * min(1, 1/r^2) and verified
+
+# Adaptive law (Eq. 24-25). PROVISIONAL: the paper's (q, delta) = (2e7, 0.01)
+# belong to its own scaling; the closed-loop study will set these.
+adaptive:
+  q: 1.0        # adaptive gain of d(rho_hat)/dt = q ||s|| ||S|| ||e||
+  delta: 0.05   # boundary layer of s/(||s|| + delta)

@@ -1,0 +1,110 @@
+#include "fahv/synthesis/design_config.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace fahv::synthesis {
+namespace {
+
+// Reads a [min, max] pair with min < max.
+void read_bounds(const config::Section& s, const std::string& key, double factor, double& lo,
+                 double& hi) {
+  const auto v = s.numbers(key, 2);
+  if (!(v[0] < v[1]))
+    s.fail(key, std::to_string(v[0]) + ", " + std::to_string(v[1]), "[min, max] with min < max");
+  lo = v[0] * factor;
+  hi = v[1] * factor;
+}
+
+// A mapping with one positive number per state (or input) name.
+template <std::size_t N, typename Vec>
+Vec read_named_positive(const config::Section& parent, const std::string& key,
+                        const std::array<std::string_view, N>& names) {
+  const config::Section s = parent.section(key);
+  Vec out;
+  for (std::size_t i = 0; i < N; ++i) out(static_cast<Eigen::Index>(i)) = s.positive(std::string(names[i]));
+  s.finish();
+  return out;
+}
+
+}  // namespace
+
+DesignConfig load_design_config(const std::filesystem::path& file) {
+  DesignConfig d = load_design_config(config::Section::load_file(file));
+  d.file = file;
+  return d;
+}
+
+DesignConfig load_design_config(const config::Section& root) {
+  DesignConfig d;
+  d.file = root.file();
+  const std::string schema = root.string("schema");
+  if (schema != kDesignSchema) root.fail("schema", schema, std::string("'") + kDesignSchema + "'");
+
+  {  // trim (method.md §3)
+    const config::Section t = root.section("trim");
+    d.trim.h_ft = t.number("h_ft");
+    d.trim.V_ft_s = t.positive("V_ft_s");
+    d.trim.gamma_rad = t.number("gamma_deg") * model::kDegToRad;
+    const config::Section g = t.section("initial_guess");
+    d.trim.alpha0_rad = g.number("alpha_deg") * model::kDegToRad;
+    d.trim.Phi0 = g.number("Phi");
+    d.trim.delta_e0_rad = g.number("delta_e_deg") * model::kDegToRad;
+    g.finish();
+    const config::Section b = t.section("bounds");
+    read_bounds(b, "alpha_deg", model::kDegToRad, d.trim.alpha_min_rad, d.trim.alpha_max_rad);
+    read_bounds(b, "Phi", 1.0, d.trim.Phi_min, d.trim.Phi_max);
+    read_bounds(b, "delta_e_deg", model::kDegToRad, d.trim.delta_e_min_rad, d.trim.delta_e_max_rad);
+    b.finish();
+    d.trim.residual_tolerance = t.positive("residual_tolerance");
+    t.finish();
+  }
+  {  // scaling: x_bar = x ./ Dx, u_bar = u ./ Du
+    const config::Section s = root.section("scaling");
+    d.state_scale = read_named_positive<model::kNumStates, model::State>(s, "state", model::kStateNames);
+    d.input_scale = read_named_positive<model::kNumInputs, model::Input>(s, "input", model::kInputNames);
+    s.finish();
+  }
+  {  // LQR weights in scaled coordinates (method.md §4)
+    const config::Section s = root.section("lqr");
+    d.lqr_state_weight =
+        read_named_positive<model::kNumStates, model::State>(s, "state_weights", model::kStateNames);
+    d.lqr_input_weight =
+        read_named_positive<model::kNumInputs, model::Input>(s, "input_weights", model::kInputNames);
+    s.finish();
+  }
+  {  // Theorem 1 (method.md §5)
+    const config::Section s = root.section("lmi");
+    if (!s.has("r")) s.fail("r", "missing: expected a positive number or {fraction_of_margin: f}");
+    if (s.node()["r"].IsMap()) {
+      const config::Section r = s.section("r");
+      d.lmi.r_is_fraction = true;
+      d.lmi.r_fraction = r.positive("fraction_of_margin");
+      if (!(d.lmi.r_fraction < 1.0))
+        r.fail("fraction_of_margin", std::to_string(d.lmi.r_fraction), "a number in (0, 1)");
+      r.finish();
+    } else {
+      d.lmi.r_is_fraction = false;
+      d.lmi.r_value = s.positive("r");
+    }
+    const config::Section b = s.section("bisection");
+    d.lmi.bisection_initial_r = b.positive("initial_r");
+    d.lmi.bisection_relative_tolerance = b.positive("relative_tolerance");
+    if (!(d.lmi.bisection_relative_tolerance < 0.1))
+      b.fail("relative_tolerance", std::to_string(d.lmi.bisection_relative_tolerance),
+             "a positive number below 0.1");
+    b.finish();
+    d.lmi.feasibility_tolerance = s.positive("feasibility_tolerance");
+    s.finish();
+  }
+  {  // adaptive law (Eq. 25, Remark 3)
+    const config::Section s = root.section("adaptive");
+    d.q = s.non_negative("q");
+    d.delta = s.positive("delta");
+    s.finish();
+  }
+  root.finish();
+  return d;
+}
+
+}  // namespace fahv::synthesis

@@ -1,0 +1,321 @@
+#include "fahv/synthesis/lmi.hpp"
+
+#include <unistd.h>
+#include <fcntl.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+extern "C" {
+#include <csdp/declarations.h>
+}
+
+namespace fahv::synthesis {
+namespace {
+
+constexpr int kN = model::kNumStates;                    // 9
+constexpr int kNt = model::kNumStates - model::kNumInputs;  // 7 = dim null(B^T)
+constexpr int kL = kNt + kN;                             // 16, Schur-form size
+constexpr int kNumP = kN * (kN + 1) / 2;                 // 45 entries of P
+constexpr int kMuVar = kNumP + 1;                        // CSDP's y index of mu (1-based)
+constexpr int kTVar = kNumP + 2;                         // ... of t
+constexpr int kNumVars = kNumP + 2;                      // 47
+using Basis = Eigen::Matrix<double, kN, kNt>;
+using LmiMatrix = Eigen::Matrix<double, kL, kL>;
+
+// Symmetric basis matrix E for the v-th entry (0-based) of P's upper triangle.
+void p_entry(int v, int& j, int& k) {
+  for (j = 0; j < kN; ++j) {
+    const int row_len = kN - j;
+    if (v < row_len) {
+      k = j + v;
+      return;
+    }
+    v -= row_len;
+  }
+}
+
+// The Schur-form matrix F(P, mu) (linear in P and mu).
+LmiMatrix lmi_matrix(const model::StateMatrix& Am, const Basis& Bt, const model::StateMatrix& P,
+                     double mu, double r) {
+  LmiMatrix F;
+  F.topLeftCorner<kNt, kNt>() =
+      Bt.transpose() * (Am * P + P * Am.transpose() + mu * model::StateMatrix::Identity()) * Bt;
+  F.topRightCorner<kNt, kN>() = Bt.transpose() * P;
+  F.bottomLeftCorner<kN, kNt>() = P * Bt;
+  F.bottomRightCorner<kN, kN>() = -(mu / (r * r)) * model::StateMatrix::Identity();
+  return F;
+}
+
+// A sparse block of one constraint matrix, upper triangle, 1-based (CSDP).
+sparseblock* make_block(int constraint, int blocknum, int blocksize, const Eigen::MatrixXd& M,
+                        bool diag) {
+  std::vector<int> is, js;
+  std::vector<double> vs;
+  for (int j = 0; j < M.cols(); ++j)
+    for (int i = 0; i <= j; ++i) {
+      if (diag && i != j) continue;
+      if (M(i, j) != 0.0) {
+        is.push_back(i + 1);
+        js.push_back(j + 1);
+        vs.push_back(M(i, j));
+      }
+    }
+  if (vs.empty()) return nullptr;
+  auto* b = static_cast<sparseblock*>(std::calloc(1, sizeof(sparseblock)));
+  const std::size_t ne = vs.size();
+  b->numentries = static_cast<int>(ne);
+  b->entries = static_cast<double*>(std::malloc((ne + 1) * sizeof(double)));
+  b->iindices = static_cast<int*>(std::malloc((ne + 1) * sizeof(int)));
+  b->jindices = static_cast<int*>(std::malloc((ne + 1) * sizeof(int)));
+  for (std::size_t e = 0; e < ne; ++e) {
+    b->entries[e + 1] = vs[e];
+    b->iindices[e + 1] = is[e];
+    b->jindices[e + 1] = js[e];
+  }
+  b->blocknum = blocknum;
+  b->blocksize = blocksize;
+  b->constraintnum = constraint;
+  b->issparse = 1;
+  b->next = nullptr;
+  b->nextbyblock = nullptr;
+  return b;
+}
+
+// CSDP prints its iteration log on stdout; this silences fd 1 around the call.
+class StdoutSilencer {
+ public:
+  StdoutSilencer() {
+    std::fflush(stdout);
+    saved_ = dup(STDOUT_FILENO);
+    const int devnull = open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && devnull >= 0) dup2(devnull, STDOUT_FILENO);
+    if (devnull >= 0) close(devnull);
+  }
+  ~StdoutSilencer() {
+    std::fflush(stdout);
+    if (saved_ >= 0) {
+      dup2(saved_, STDOUT_FILENO);
+      close(saved_);
+    }
+  }
+  StdoutSilencer(const StdoutSilencer&) = delete;
+  StdoutSilencer& operator=(const StdoutSilencer&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+std::mutex& csdp_mutex() {  // CSDP and the stdout redirection are process-global
+  static std::mutex m;
+  return m;
+}
+
+}  // namespace
+
+Basis null_basis(const model::InputMatrix& B_bar) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B_bar, Eigen::ComputeFullU);
+  return svd.matrixU().rightCols(kNt);
+}
+
+LmiCheck verify_lmi(const model::StateMatrix& Am, const model::InputMatrix& B_bar,
+                    const model::StateMatrix& P, double mu, double r) {
+  LmiCheck c;
+  c.mu = mu;
+  const Basis Bt = null_basis(B_bar);
+  const model::StateMatrix Ps = 0.5 * (P + P.transpose());
+  c.min_eig_P = Eigen::SelfAdjointEigenSolver<model::StateMatrix>(Ps).eigenvalues().minCoeff();
+  if (mu > 0.0) {
+    const double eps = 1.0 / mu;  // epsilon of Eq. 19
+    const Eigen::Matrix<double, kNt, kNt> X =
+        Bt.transpose() *
+        (Am * Ps + Ps * Am.transpose() + eps * r * r * Ps * Ps +
+         (1.0 / eps) * model::StateMatrix::Identity()) *
+        Bt;
+    c.max_eig_X = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kNt, kNt>>(
+                      0.5 * (X + X.transpose()))
+                      .eigenvalues()
+                      .maxCoeff();
+    const LmiMatrix F = lmi_matrix(Am, Bt, Ps, mu, r);
+    c.max_eig_lmi = Eigen::SelfAdjointEigenSolver<LmiMatrix>(0.5 * (F + F.transpose()))
+                        .eigenvalues()
+                        .maxCoeff();
+  }
+  std::ostringstream os;
+  os.precision(6);
+  if (!(mu > 0.0))
+    os << "mu = 1/epsilon = " << mu << " is not positive";
+  else if (!(c.min_eig_P > 0.0))
+    os << "P > 0 violated: min eig(P) = " << c.min_eig_P;
+  else if (!(c.max_eig_X < 0.0))
+    os << "X < 0 (Eq. 19) violated: max eig(X) = " << c.max_eig_X << " (should be < 0)";
+  else if (!(c.max_eig_lmi < 0.0))
+    os << "Schur-form LMI < 0 violated: max eig = " << c.max_eig_lmi << " (should be < 0)";
+  c.diagnostic = os.str();
+  c.passed = c.diagnostic.empty();
+  return c;
+}
+
+LmiSolution solve_lmi(const model::StateMatrix& Am, const model::InputMatrix& B_bar, double r,
+                      double feasibility_tolerance) {
+  LmiSolution sol;
+  sol.r = r;
+  sol.t_tolerance = feasibility_tolerance * std::min(1.0, 1.0 / (r * r));
+  const Basis Bt = null_basis(B_bar);
+
+  // Primal data of CSDP: max tr(C X) s.t. tr(A_i X) = a_i, X >= 0; its dual
+  // min a^T y s.t. sum y_i A_i - C >= 0 is our problem with y = (P, mu, t).
+  // Block 1: -F(P, mu) - t I >= 0 (16x16); block 2: P - t I >= 0 (9x9);
+  // block 3 (diagonal 1x1): 1 - trace(P) - mu >= 0.
+  const int nblocks = 3;
+  const int n_total = kL + kN + 1;
+  blockmatrix C;
+  C.nblocks = nblocks;
+  C.blocks = static_cast<blockrec*>(std::calloc(nblocks + 1, sizeof(blockrec)));
+  C.blocks[1].blockcategory = MATRIX;
+  C.blocks[1].blocksize = kL;
+  C.blocks[1].data.mat = static_cast<double*>(std::calloc(kL * kL, sizeof(double)));
+  C.blocks[2].blockcategory = MATRIX;
+  C.blocks[2].blocksize = kN;
+  C.blocks[2].data.mat = static_cast<double*>(std::calloc(kN * kN, sizeof(double)));
+  C.blocks[3].blockcategory = DIAG;
+  C.blocks[3].blocksize = 1;
+  C.blocks[3].data.vec = static_cast<double*>(std::calloc(2, sizeof(double)));
+  C.blocks[3].data.vec[1] = -1.0;  // -C = +1 in the normalization row
+
+  double* a = static_cast<double*>(std::calloc(kNumVars + 1, sizeof(double)));
+  a[kTVar] = -1.0;  // min -t
+  auto* constraints =
+      static_cast<constraintmatrix*>(std::calloc(kNumVars + 1, sizeof(constraintmatrix)));
+
+  for (int v = 1; v <= kNumVars; ++v) {
+    Eigen::MatrixXd b1 = Eigen::MatrixXd::Zero(kL, kL), b2 = Eigen::MatrixXd::Zero(kN, kN),
+                    b3 = Eigen::MatrixXd::Zero(1, 1);
+    if (v <= kNumP) {
+      int j = 0, k = 0;
+      p_entry(v - 1, j, k);
+      model::StateMatrix E = model::StateMatrix::Zero();
+      E(j, k) = 1.0;
+      E(k, j) = 1.0;
+      b1 = -lmi_matrix(Am, Bt, E, 0.0, r);
+      b2 = E;
+      if (j == k) b3(0, 0) = -1.0;
+    } else if (v == kMuVar) {
+      b1 = -lmi_matrix(Am, Bt, model::StateMatrix::Zero(), 1.0, r);
+      b3(0, 0) = -1.0;
+    } else {  // t
+      b1 = -Eigen::MatrixXd::Identity(kL, kL);
+      b2 = -Eigen::MatrixXd::Identity(kN, kN);
+    }
+    // Linked list in increasing block number.
+    sparseblock* blocks[3] = {make_block(v, 1, kL, b1, false), make_block(v, 2, kN, b2, false),
+                              make_block(v, 3, 1, b3, true)};
+    sparseblock* head = nullptr;
+    for (int bi = 2; bi >= 0; --bi)
+      if (blocks[bi]) {
+        blocks[bi]->next = head;
+        head = blocks[bi];
+      }
+    constraints[v].blocks = head;
+  }
+
+  blockmatrix X, Z;
+  double* y = nullptr;
+  double pobj = 0.0, dobj = 0.0;
+  {
+    const std::lock_guard<std::mutex> lock(csdp_mutex());
+    const StdoutSilencer quiet;
+    initsoln(n_total, kNumVars, C, a, constraints, &X, &y, &Z);
+    sol.csdp_status = easy_sdp(n_total, kNumVars, C, a, constraints, 0.0, &X, &y, &Z, &pobj, &dobj);
+  }
+  model::StateMatrix P = model::StateMatrix::Zero();
+  for (int v = 1; v <= kNumP; ++v) {
+    int j = 0, k = 0;
+    p_entry(v - 1, j, k);
+    P(j, k) = P(k, j) = y[v];
+  }
+  double mu = y[kMuVar];
+  sol.t = y[kTVar];
+  free_prob(n_total, kNumVars, C, a, constraints, X, y, Z);
+
+  // Normalize: lambda_min(P) = 1 (homogeneity of the LMI).
+  const double pmin = Eigen::SelfAdjointEigenSolver<model::StateMatrix>(P).eigenvalues().minCoeff();
+  if (pmin > 0.0 && std::isfinite(pmin)) {
+    P /= pmin;
+    mu /= pmin;
+  }
+  sol.P_bar = P;
+  sol.mu = mu;
+  sol.check = verify_lmi(Am, B_bar, P, mu, r);
+  const bool status_ok = sol.csdp_status == 0 || sol.csdp_status == 3;
+  sol.feasible = status_ok && sol.t > sol.t_tolerance && sol.check.passed;
+  return sol;
+}
+
+MarginResult find_margin(const model::StateMatrix& Am, const model::InputMatrix& B_bar,
+                         double initial_r, double relative_tolerance,
+                         double feasibility_tolerance) {
+  MarginResult m;
+  auto solve = [&](double r) {
+    ++m.sdp_solves;
+    return solve_lmi(Am, B_bar, r, feasibility_tolerance);
+  };
+  LmiSolution lo_sol = solve(initial_r);
+  double lo = 0.0, hi = 0.0;
+  if (lo_sol.feasible) {
+    lo = initial_r;
+    for (int i = 0;; ++i) {
+      if (i == 60) throw std::runtime_error("lmi: feasible for every r up to " + std::to_string(lo));
+      LmiSolution s = solve(2.0 * lo);
+      if (!s.feasible) {
+        hi = 2.0 * lo;
+        break;
+      }
+      lo *= 2.0;
+      lo_sol = s;
+    }
+  } else {
+    hi = initial_r;
+    for (int i = 0;; ++i) {
+      if (i == 60) {
+        std::ostringstream os;
+        os << "lmi: Theorem 1 LMI infeasible for every r down to " << hi
+           << " (last check: " << lo_sol.check.diagnostic << ", t = " << lo_sol.t
+           << ", CSDP status " << lo_sol.csdp_status << ")";
+        throw std::runtime_error(os.str());
+      }
+      LmiSolution s = solve(0.5 * hi);
+      if (s.feasible) {
+        lo = 0.5 * hi;
+        lo_sol = s;
+        break;
+      }
+      hi *= 0.5;
+      lo_sol = s;
+    }
+  }
+  while (hi / lo - 1.0 > relative_tolerance) {
+    const double mid = std::sqrt(lo * hi);
+    LmiSolution s = solve(mid);
+    if (s.feasible) {
+      lo = mid;
+      lo_sol = s;
+    } else {
+      hi = mid;
+    }
+  }
+  m.r_margin = lo;
+  m.r_infeasible = hi;
+  m.at_margin = lo_sol;
+  return m;
+}
+
+}  // namespace fahv::synthesis

@@ -1,0 +1,64 @@
+// Theorem 1 of the paper as an LMI in (P, mu) (method.md §5, Schur form of
+// the inequality in the proof, Eq. 19), solved by CSDP in scaled coordinates:
+//
+//   [ Bt^T (Am P + P Am^T + mu I) Bt    Bt^T P    ]
+//   [ P Bt                              -(mu/r^2) I ]  < 0,   P > 0,
+//
+// Bt an orthonormal basis of null(B^T). Posed with a margin:
+//   maximize t  s.t.  LMI <= -t I,  P >= t I,  trace(P) + mu <= 1,
+// feasible iff t > tol * min(1, 1/r^2) and the a-posteriori check passes.
+// The solution is normalized to lambda_min(P) = 1 (the LMI is homogeneous).
+#pragma once
+
+#include <string>
+
+#include "fahv/model/state.hpp"
+
+namespace fahv::synthesis {
+
+struct LmiCheck {
+  double max_eig_X = 0.0;    ///< X = Bt^T(Am P + P Am^T + eps r^2 P P + eps^-1 I)Bt, eps = 1/mu
+  double max_eig_lmi = 0.0;  ///< of the 16x16 Schur form
+  double min_eig_P = 0.0;
+  double mu = 0.0;
+  bool passed = false;
+  std::string diagnostic;    ///< which constraint failed and by how much ("" if passed)
+};
+
+struct LmiSolution {
+  double r = 0.0;
+  bool feasible = false;
+  int csdp_status = -1;      ///< easy_sdp return code (0 success, 3 partial success)
+  double t = 0.0;            ///< optimal margin (before normalization)
+  double t_tolerance = 0.0;
+  model::StateMatrix P_bar = model::StateMatrix::Zero();  ///< scaled, lambda_min = 1
+  double mu = 0.0;           ///< 1/epsilon, matched to the normalized P_bar
+  LmiCheck check;
+};
+
+/// Orthonormal basis of null(B_bar^T) (9x7), from the SVD.
+Eigen::Matrix<double, model::kNumStates, model::kNumStates - model::kNumInputs> null_basis(
+    const model::InputMatrix& B_bar);
+
+/// The a-posteriori verification in double precision (scaled coordinates).
+LmiCheck verify_lmi(const model::StateMatrix& Am_bar, const model::InputMatrix& B_bar,
+                    const model::StateMatrix& P_bar, double mu, double r);
+
+/// One SDP at r. Never throws for infeasibility (feasible = false).
+LmiSolution solve_lmi(const model::StateMatrix& Am_bar, const model::InputMatrix& B_bar, double r,
+                      double feasibility_tolerance);
+
+struct MarginResult {
+  double r_margin = 0.0;     ///< largest r found feasible (r_lo)
+  double r_infeasible = 0.0; ///< smallest r found infeasible (r_hi)
+  int sdp_solves = 0;
+  LmiSolution at_margin;     ///< solution at r_margin
+};
+
+/// Bracket and bisect (geometric) until r_hi / r_lo - 1 < relative_tolerance.
+/// Throws std::runtime_error if no feasible r is found.
+MarginResult find_margin(const model::StateMatrix& Am_bar, const model::InputMatrix& B_bar,
+                         double initial_r, double relative_tolerance,
+                         double feasibility_tolerance);
+
+}  // namespace fahv::synthesis

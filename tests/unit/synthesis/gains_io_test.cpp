@@ -1,0 +1,125 @@
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "fahv/config/yaml_reader.hpp"
+#include "fahv/synthesis/file_hash.hpp"
+#include "synthesis_fixture.hpp"
+
+namespace fahv::synthesis {
+namespace {
+
+template <typename M>
+void expect_bits(const M& a, const M& b, const char* name) {
+  ASSERT_EQ(a.size(), b.size()) << name;
+  for (Eigen::Index i = 0; i < a.size(); ++i)
+    EXPECT_EQ(std::memcmp(&a.data()[i], &b.data()[i], sizeof(double)), 0)
+        << name << "[" << i << "]: " << a.data()[i] << " vs " << b.data()[i];
+}
+void expect_bits(double a, double b, const char* name) {
+  EXPECT_EQ(std::memcmp(&a, &b, sizeof(double)), 0) << name << ": " << a << " vs " << b;
+}
+
+TEST(SynthesisGainsIo, RoundTripBitForBit) {
+  const Gains& g = test::nominal().gains;
+  const auto dir = test::temp_dir("roundtrip");
+  const auto file = dir / "gains.yaml";
+  write_gains(g, file);
+  const Gains h = read_gains(file);
+  EXPECT_EQ(h.schema, g.schema);
+  EXPECT_EQ(h.created_utc, g.created_utc);
+  EXPECT_EQ(h.inputs, g.inputs);
+  EXPECT_EQ(h.statuses, g.statuses);
+  ASSERT_EQ(h.checks.size(), g.checks.size());
+  for (const auto& [k, v] : g.checks) expect_bits(h.checks.at(k), v, k.c_str());
+  expect_bits(h.x_trim, g.x_trim, "x_trim");
+  expect_bits(h.u_trim, g.u_trim, "u_trim");
+  expect_bits(h.state_scale, g.state_scale, "state_scale");
+  expect_bits(h.input_scale, g.input_scale, "input_scale");
+  expect_bits(h.A, g.A, "A");
+  expect_bits(h.B, g.B, "B");
+  expect_bits(h.C, g.C, "C");
+  expect_bits(h.M, g.M, "M");
+  expect_bits(h.G, g.G, "G");
+  expect_bits(h.Am, g.Am, "Am");
+  expect_bits(h.Bm, g.Bm, "Bm");
+  expect_bits(h.P, g.P, "P");
+  expect_bits(h.mu, g.mu, "mu");
+  expect_bits(h.r, g.r, "r");
+  expect_bits(h.r_margin, g.r_margin, "r_margin");
+  expect_bits(h.S, g.S, "S");
+  expect_bits(h.SB_inv, g.SB_inv, "SB_inv");
+  expect_bits(h.SB_inv_S_Am, g.SB_inv_S_Am, "SB_inv_S_Am");
+  expect_bits(h.S_norm, g.S_norm, "S_norm");
+  expect_bits(h.q, g.q, "q");
+  expect_bits(h.delta, g.delta, "delta");
+  // Only the final file remains (the temporary was renamed).
+  int n = 0;
+  for ([[maybe_unused]] const auto& f : std::filesystem::directory_iterator(dir)) ++n;
+  EXPECT_EQ(n, 1);
+}
+
+std::string read_text(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Rewrites the gains file with one line-based edit, then expects read_gains to
+// fail with a message naming the file and `key`.
+void expect_read_error(const std::string& from, const std::string& to, const std::string& key) {
+  const auto dir = test::temp_dir("bad");
+  const auto file = dir / "gains.yaml";
+  write_gains(test::nominal().gains, file);
+  std::string text = read_text(file);
+  const auto pos = text.find(from);
+  ASSERT_NE(pos, std::string::npos) << from;
+  text.replace(pos, from.size(), to);
+  std::ofstream(file) << text;
+  try {
+    read_gains(file);
+    FAIL() << "expected ConfigError for " << key;
+  } catch (const config::ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(file.string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find(key), std::string::npos) << msg;
+  }
+}
+
+TEST(SynthesisGainsIo, ReadValidatesSchemaKeysSizesFiniteness) {
+  expect_read_error("schema: \"fahvsim.gains/1\"", "schema: \"fahvsim.gains/0\"", "schema");
+  expect_read_error("S_norm:", "S_nrm:", "S_norm");
+  expect_read_error("delta:", "delta: 1\nextra_key:", "extra_key");
+  expect_read_error("u_trim: [", "u_trim: [1, ", "u_trim");
+  expect_read_error("mu: ", "mu: .nan #", "mu");
+  expect_read_error("\nG:\n  - [", "\nG:\n  - [.inf, ", "G[0]");
+}
+
+TEST(SynthesisGainsIo, FreshnessFollowsInputHashes) {
+  const auto dir = test::temp_dir("fresh");
+  const auto design = dir / "design.yaml";
+  std::filesystem::copy_file(test::design_file(), design);
+  SynthesisOptions o = test::nominal_options();
+  o.design_file = design;
+  Gains g = test::nominal().gains;
+  g.inputs["design_sha256"] = sha256_file(design);
+  g.inputs["design_file"] = design.string();
+  const auto out = dir / "gains.yaml";
+  EXPECT_FALSE(check_fresh(out, o).fresh);  // missing
+  write_gains(g, out);
+  const Freshness f = check_fresh(out, o);
+  EXPECT_TRUE(f.fresh) << f.reason;
+  SynthesisOptions other = o;
+  other.h_ft = 90000.0;
+  EXPECT_FALSE(check_fresh(out, other).fresh);  // another trim condition
+  std::ofstream(design, std::ios::app) << "# edited\n";
+  const Freshness f2 = check_fresh(out, o);
+  EXPECT_FALSE(f2.fresh);
+  EXPECT_NE(f2.reason.find("design_sha256"), std::string::npos) << f2.reason;
+}
+
+}  // namespace
+}  // namespace fahv::synthesis
