@@ -8,6 +8,7 @@
 #   reference  command prefilter and reference model (Eq. 4), Cases I and II
 #   control    controller interface, registry, ASMC (Eq. 24-25), baseline
 #   loop       the lockstep step logic shared by the nodes and the in-process runner
+#   lockstep   that logic over DDS: message conversion and each node's run loop
 #   transport  Fast DDS participants, topics and QoS
 #   recording  MCAP writer and reader
 set(FAHV_LIB_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
@@ -22,7 +23,7 @@ function(fahv_add_module name)
   set_target_properties(fahv_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-foreach(module config model sim synthesis reference control loop transport recording)
+foreach(module config model sim synthesis reference control loop transport recording lockstep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fahv/${module}/CMakeLists.txt)
     add_subdirectory(fahv/${module})
   endif()

@@ -1,5 +1,5 @@
 # Command-line tools for people: reports, recording inspection, export, plots.
-foreach(tool model_report)
+foreach(tool model_report inprocess bag)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
     add_subdirectory(${tool})
   endif()

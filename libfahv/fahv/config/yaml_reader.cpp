@@ -164,6 +164,14 @@ double Section::positive_or(const std::string& key, double fallback) const {
   return positive(key);
 }
 
+double Section::non_negative_or(const std::string& key, double fallback) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return fallback;
+  }
+  return non_negative(key);
+}
+
 std::int64_t Section::integer(const std::string& key) const {
   const std::string expected = "an integer";
   const YAML::Node n = require(key, expected);

@@ -52,6 +52,7 @@ class Section {
   double non_negative(const std::string& key) const;  ///< finite, >= 0
   double number_or(const std::string& key, double fallback) const;
   double positive_or(const std::string& key, double fallback) const;
+  double non_negative_or(const std::string& key, double fallback) const;
   std::int64_t integer(const std::string& key) const;
   std::int64_t integer_or(const std::string& key, std::int64_t fallback) const;
   bool boolean(const std::string& key) const;

@@ -107,6 +107,13 @@ void WriterCore::write(void* sample) {
                            reason + ".");
 }
 
+bool WriterCore::wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+  const auto ms = timeout.count();
+  const eprosima::fastrtps::Duration_t d(static_cast<int32_t>(ms / 1000),
+                                         static_cast<uint32_t>((ms % 1000) * 1000000));
+  return writer_->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK;
+}
+
 // ---- reader -----------------------------------------------------------------
 
 class ReaderCore::Listener : public dds::DataReaderListener {

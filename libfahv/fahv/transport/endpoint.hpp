@@ -69,6 +69,8 @@ class WriterCore final : public EndpointCore {
   ~WriterCore() override;
   // Throws std::runtime_error naming the topic on failure (e.g. timeout of a full KEEP_ALL history).
   void write(void* sample);
+  // Blocks until every matched reliable reader acknowledged every sample; false on timeout.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout);
 
  private:
   class Listener;
@@ -124,6 +126,11 @@ class Writer final : public Endpoint {
 
   // Publishes synchronously; throws std::runtime_error naming the topic on failure.
   void publish(const T& sample) { core_->write(const_cast<T*>(&sample)); }
+  // Waits until every matched reader acknowledged every published sample (call
+  // before the writer goes away at the end of a run); false on timeout.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    return core_->wait_for_acknowledgments(timeout);
+  }
 
  private:
   const detail::EndpointCore& core() const override { return *core_; }

@@ -1,0 +1,31 @@
+// Adaptive sliding-mode tracking control, Hu, Wu, Hu & Gao (2012), Eq. 24-25
+// (method.md §6, the sign-consistent form):
+//
+//   u = -M x + G r - (S B)^-1 S Am e - (S B)^-1 ||S|| ||e|| rho_hat s / (||s|| + delta)
+//   d(rho_hat)/dt = q ||s|| ||S|| ||e||,   rho_hat(0) = 0
+//
+// x, e, u are deviations from trim; norms are taken in the scaled coordinates of
+// the synthesis (||e|| = ||e ./ Dx||, ||S|| = gains.S_norm). rho_hat is advanced
+// by forward Euler over the control period after u_k is computed.
+#pragma once
+
+#include "fahv/control/controller.hpp"
+
+namespace fahv::control {
+
+class AsmcController final : public Controller {
+ public:
+  std::string_view name() const override { return "asmc"; }
+  void configure(const synthesis::Gains& gains, const ControllerSettings& settings) override;
+  void reset() override { rho_hat_ = 0.0; }
+  ControllerOutput compute(const ControllerInput& in) override;
+
+ private:
+  synthesis::Gains gains_;
+  ControllerSettings settings_;
+  double q_ = 0.0;
+  double delta_ = 0.0;
+  double rho_hat_ = 0.0;
+};
+
+}  // namespace fahv::control

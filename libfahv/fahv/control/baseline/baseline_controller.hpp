@@ -1,0 +1,22 @@
+// The linear model-following law: Eq. 24 without the switching term (rho_hat = 0).
+//   u = -M x + G r - (S B)^-1 S Am e
+// It shows what the adaptive term of the ASMC buys (method.md §6).
+#pragma once
+
+#include "fahv/control/controller.hpp"
+
+namespace fahv::control {
+
+class BaselineController final : public Controller {
+ public:
+  std::string_view name() const override { return "baseline"; }
+  void configure(const synthesis::Gains& gains, const ControllerSettings& settings) override;
+  void reset() override {}
+  ControllerOutput compute(const ControllerInput& in) override;
+
+ private:
+  synthesis::Gains gains_;
+  ControllerSettings settings_;
+};
+
+}  // namespace fahv::control

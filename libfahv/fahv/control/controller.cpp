@@ -1,0 +1,43 @@
+#include "fahv/control/controller.hpp"
+
+#include <algorithm>
+
+namespace fahv::control {
+
+model::Input Saturation::apply(const model::Input& u) const {
+  if (!enabled) return u;
+  return model::Input(std::clamp(u(model::kPhi), Phi_min, Phi_max),
+                      std::clamp(u(model::kDeltaE), delta_e_min_rad, delta_e_max_rad));
+}
+
+ModelFollowing model_following(const synthesis::Gains& g, const ControllerInput& in) {
+  ModelFollowing mf;
+  const model::State x_dev = in.x - g.x_trim;
+  const Vector2 y_trim(g.x_trim(model::kV), g.x_trim(model::kH));
+  const Vector2 r_dev = in.r - y_trim;
+  mf.e = in.x - in.xm;
+  mf.s = g.S * mf.e;  // Eq. 9
+  // Hu et al. 2012, Eq. 24, linear part: -M x + G r - (S B)^-1 S Am e.
+  mf.u_lin_dev = -g.M * x_dev + g.G * r_dev - g.SB_inv_S_Am * mf.e;
+  return mf;
+}
+
+Saturation load_saturation(const config::Section& section) {
+  Saturation s;
+  s.enabled = section.boolean("enabled");
+  s.Phi_min = section.number("Phi_min");
+  s.Phi_max = section.number("Phi_max");
+  s.delta_e_min_rad = section.number("delta_e_min_deg") * model::kDegToRad;
+  s.delta_e_max_rad = section.number("delta_e_max_deg") * model::kDegToRad;
+  if (!(s.Phi_min < s.Phi_max)) {
+    section.fail("Phi_max", std::to_string(s.Phi_max), "a value above Phi_min");
+  }
+  if (!(s.delta_e_min_rad < s.delta_e_max_rad)) {
+    section.fail("delta_e_max_deg", std::to_string(s.delta_e_max_rad * model::kRadToDeg),
+                 "a value above delta_e_min_deg");
+  }
+  section.finish();
+  return s;
+}
+
+}  // namespace fahv::control

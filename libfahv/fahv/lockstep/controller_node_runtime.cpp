@@ -1,0 +1,57 @@
+#include <map>
+
+#include "fahv/lockstep/message_conversion.hpp"
+#include "fahv/lockstep/node_runtimes.hpp"
+#include "fahv/loop/controller_process.hpp"
+#include "fahv/transport/endpoint.hpp"
+
+namespace fahv::lockstep {
+
+namespace tn = transport::node;
+
+void run_controller_node(const NodeCommon& c) {
+  const auto& cfg = c.config;
+  loop::ControllerProcess controller(cfg, c.gains);
+
+  transport::Participant participant(c.domain_id, std::string(tn::controller));
+  transport::Writer<fahv_msgs::msg::Control> writer(participant);
+  transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant);
+  transport::Reader<fahv_msgs::msg::Reference> reference_reader(participant);
+  std::vector<std::string> readers = {std::string(tn::plant)};
+  readers.insert(readers.end(), c.extra_subscribers.begin(), c.extra_subscribers.end());
+  PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::reference)},
+                  cfg.loop.peer_timeout_s);
+  guard.wait_matched({{&writer, readers},
+                      {&state_reader, {std::string(tn::plant)}},
+                      {&reference_reader, {std::string(tn::reference)}}},
+                     cfg.loop.startup_timeout_s);
+
+  std::map<std::uint64_t, loop::ReferenceSample> refs;  // references that arrived early
+  std::uint64_t expected = 0;
+  for (;;) {
+    const auto x = from_message(
+        guard.take(state_reader, "plant state for step " + std::to_string(expected),
+                   std::string(tn::plant)));
+    if (x.step != expected) {
+      throw LockstepError("controller_node: expected the plant state of step " +
+                              std::to_string(expected) + ", received step " +
+                              std::to_string(x.step),
+                          kExitPeer);
+    }
+    if (x.status != loop::PlantStatus::kRunning) break;
+    while (refs.find(x.step) == refs.end()) {
+      const auto r = from_message(guard.take(reference_reader,
+                                             "reference for step " + std::to_string(x.step),
+                                             std::string(tn::reference)));
+      if (r.step >= x.step) refs.emplace(r.step, r);
+    }
+    const auto it = refs.find(x.step);
+    writer.publish(to_message(controller.compute(x, it->second)));
+    refs.erase(refs.begin(), std::next(it));
+    ++expected;
+  }
+  guard.disarm();
+  writer.wait_for_acknowledgments(std::chrono::seconds(2));
+}
+
+}  // namespace fahv::lockstep

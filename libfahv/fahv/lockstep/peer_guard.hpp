@@ -1,0 +1,91 @@
+// What every lockstep node does while it waits: make sure its peers are there.
+// Start-up waits until every writer is matched by every node that reads it (so
+// no sample of step 0 is lost, recorder included) with a timeout that names who
+// is missing; each wait for a sample gives up after the peer timeout, or as soon
+// as the peer's participant is reported lost (lease expired after a crash or
+// kill -9, or removed), with a message naming the peer.
+#pragma once
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fahv/transport/endpoint.hpp"
+#include "fahv/transport/participant.hpp"
+#include "fahv/transport/signals.hpp"
+
+namespace fahv::lockstep {
+
+/// Exit codes of the node programs, also used by the launcher's messages.
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitConfig = 1,      ///< bad configuration or start-up failure
+  kExitPeer = 2,        ///< a peer was missing, lost or silent
+  kExitAborted = 3,     ///< the plant left the model's domain
+  kExitInterrupted = 130,
+};
+
+class LockstepError : public std::runtime_error {
+ public:
+  LockstepError(const std::string& what, int exit_code)
+      : std::runtime_error(what), exit_code_(exit_code) {}
+  int exit_code() const { return exit_code_; }
+
+ private:
+  int exit_code_;
+};
+
+struct Need {
+  const transport::Endpoint* endpoint;
+  std::vector<std::string> peers;  ///< nodes that must be matched on this endpoint
+};
+
+class PeerGuard {
+ public:
+  PeerGuard(transport::Participant& participant, std::vector<std::string> peers,
+            double peer_timeout_s);
+
+  /// Blocks until every need is met; throws LockstepError(kExitPeer) naming the
+  /// missing peers per topic after `timeout_s`, or kExitInterrupted on a signal.
+  void wait_matched(const std::vector<Need>& needs, double timeout_s) const;
+  /// Throws LockstepError(kExitPeer) if one of the peers was lost.
+  void check() const;
+  /// Stop watching (after the last step, peers leave normally).
+  void disarm() { armed_ = false; }
+
+  /// Waits for the next sample on `reader`, checking the peers every 50 ms.
+  template <class T>
+  T take(transport::Reader<T>& reader, const std::string& what, const std::string& from) const {
+    T out;
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(timeout_s_));
+    for (;;) {
+      const auto slice = std::min(deadline, std::chrono::steady_clock::now() +
+                                                std::chrono::milliseconds(50));
+      if (reader.wait_take(out, slice)) return out;
+      if (transport::stop_requested()) {
+        throw LockstepError(name_ + ": interrupted while waiting for " + what, kExitInterrupted);
+      }
+      check();
+      if (std::chrono::steady_clock::now() >= deadline) {
+        throw LockstepError(name_ + ": no " + what + " from " + from + " within " +
+                                seconds(timeout_s_) + " (peer silent); stopping",
+                            kExitPeer);
+      }
+    }
+  }
+
+  const std::string& name() const { return name_; }
+
+ private:
+  static std::string seconds(double s);
+  transport::Participant& participant_;
+  std::string name_;
+  std::vector<std::string> peers_;
+  double timeout_s_;
+  bool armed_ = true;
+};
+
+}  // namespace fahv::lockstep

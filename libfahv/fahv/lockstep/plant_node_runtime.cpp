@@ -1,0 +1,121 @@
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "fahv/lockstep/message_conversion.hpp"
+#include "fahv/lockstep/node_runtimes.hpp"
+#include "fahv/loop/plant_process.hpp"
+#include "fahv/loop/trace.hpp"
+#include "fahv/transport/endpoint.hpp"
+
+namespace fahv::lockstep {
+
+namespace tn = transport::node;
+
+loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
+  const NodeCommon& c = options.common;
+  const auto& cfg = c.config;
+  loop::PlantProcess plant(cfg, c.nominal, c.gains);
+  std::optional<loop::TraceWriter> trace;
+  if (options.trace_file) trace.emplace(*options.trace_file);
+
+  transport::Participant participant(c.domain_id, std::string(tn::plant));
+  transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant);
+  transport::Writer<rosgraph_msgs::msg::Clock> clock_writer(participant);
+  transport::Reader<fahv_msgs::msg::Control> control_reader(participant);
+  transport::Reader<fahv_msgs::msg::Reference> reference_reader(participant);
+
+  std::vector<std::string> state_readers = {std::string(tn::reference), std::string(tn::controller)};
+  state_readers.insert(state_readers.end(), c.extra_subscribers.begin(), c.extra_subscribers.end());
+  PeerGuard guard(participant, {std::string(tn::reference), std::string(tn::controller)},
+                  cfg.loop.peer_timeout_s);
+  guard.wait_matched({{&state_writer, state_readers},
+                      {&control_reader, {std::string(tn::controller)}},
+                      {&reference_reader, {std::string(tn::reference)}}},
+                     cfg.loop.startup_timeout_s);
+  if (!c.extra_subscribers.empty()) {
+    guard.wait_matched({{&clock_writer, c.extra_subscribers}}, cfg.loop.startup_timeout_s);
+  }
+
+  loop::SummaryAccumulator acc(cfg.controller.name, reference::case_name(cfg.reference.which),
+                               cfg.loop.control_period_s);
+  const auto wall0 = std::chrono::steady_clock::now();
+  const auto progress_every = static_cast<std::uint64_t>(
+      std::max(1.0, std::round(cfg.loop.progress_interval_s / cfg.loop.control_period_s)));
+  std::map<std::uint64_t, loop::ReferenceSample> early_refs;
+
+  // The reference of step k (it may arrive before or after the control of k).
+  auto reference_for = [&](std::uint64_t k) {
+    for (;;) {
+      auto it = early_refs.find(k);
+      if (it != early_refs.end()) {
+        loop::ReferenceSample r = it->second;
+        early_refs.erase(early_refs.begin(), std::next(it));
+        return r;
+      }
+      const auto r = from_message(guard.take(reference_reader, "reference for step " +
+                                                                   std::to_string(k),
+                                             std::string(tn::reference)));
+      if (r.step == k) return r;
+      if (r.step > k) early_refs.emplace(r.step, r);
+    }
+  };
+
+  auto publish = [&](const loop::StateSample& x) {
+    state_writer.publish(to_message(x));
+    clock_writer.publish(clock_message(x.t));
+  };
+
+  publish(plant.current());
+  for (;;) {
+    const loop::StateSample x = plant.current();
+    if (plant.done()) {
+      const loop::ReferenceSample r = reference_for(x.step);
+      acc.add(x, r);
+      if (trace) trace->write(x, r, nullptr);
+      break;
+    }
+    const auto u = from_message(guard.take(
+        control_reader, "control for step " + std::to_string(x.step), std::string(tn::controller)));
+    if (u.step != x.step) {
+      throw LockstepError("plant_node: expected control for step " + std::to_string(x.step) +
+                              ", received step " + std::to_string(u.step) + " from controller_node",
+                          kExitPeer);
+    }
+    const loop::ReferenceSample r = reference_for(x.step);
+    acc.add(x, r);
+    acc.add(u);
+    if (trace) trace->write(x, r, &u);
+    if (options.progress && x.step > 0 && x.step % progress_every == 0) {
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      std::fprintf(stderr,
+                   "[plant_node] t = %7.1f / %.0f s   e_V = %+9.4f ft/s   e_h = %+9.3f ft   "
+                   "%.2fx real time, %.0f steps/s\n",
+                   x.t, cfg.loop.horizon_s, acc.last_e_V(), acc.last_e_h(), x.t / wall,
+                   static_cast<double>(x.step) / wall);
+    }
+    publish(plant.advance(u));
+  }
+  guard.disarm();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  // Let every reader acknowledge the last sample before the writer goes away.
+  state_writer.wait_for_acknowledgments(std::chrono::seconds(2));
+
+  loop::RunSummary s = acc.summary();
+  s.mode = "distributed";
+  if (plant.current().status == loop::PlantStatus::kAborted) {
+    s.status = "aborted";
+    s.reason = plant.abort_reason();
+  } else {
+    s.status = "finished";
+  }
+  s.wall_time_s = wall;
+  s.real_time_factor = s.sim_time_s / wall;
+  s.steps_per_second = static_cast<double>(s.steps) / wall;
+  return s;
+}
+
+}  // namespace fahv::lockstep

@@ -1,0 +1,29 @@
+#include "fahv/reference/reference_settings.hpp"
+
+namespace fahv::reference {
+
+const char* case_name(Case c) { return c == Case::kCase1 ? "case1" : "case2"; }
+
+ReferenceSettings load_reference_settings(const config::Section& section) {
+  ReferenceSettings s;
+  s.which = section.choice("case", {"case1", "case2"}) == "case1" ? Case::kCase1 : Case::kCase2;
+  const auto pf = section.section("prefilter");
+  s.prefilter_zeta = pf.positive("zeta");
+  s.prefilter_omega_n_rad_s = pf.positive("omega_n_rad_s");
+  pf.finish();
+  const auto c1 = section.section("case1");
+  s.case1_climb_ft = c1.number("climb_ft");
+  s.case1_qbar_psf = c1.positive("qbar_psf");
+  c1.finish();
+  const auto c2 = section.section("case2");
+  s.case2_step_V_ft_s = c2.number("step_V_ft_s");
+  s.case2_step_h_ft = c2.number("step_h_ft");
+  c2.finish();
+  const auto sub = section.integer_or("substeps", 0);
+  if (sub < 0 || sub > 1000) section.fail("substeps", std::to_string(sub), "an integer in [0, 1000]");
+  s.substeps = static_cast<int>(sub);
+  section.finish();
+  return s;
+}
+
+}  // namespace fahv::reference

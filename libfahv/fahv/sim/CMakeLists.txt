@@ -1,0 +1,3 @@
+fahv_add_module(sim
+  SOURCES plant_integrator.cpp
+  DEPS fahv::model fahv_sundials)

@@ -1,0 +1,1 @@
+fahv_add_gtest(test_controllers SOURCES controllers_test.cpp DEPS fahv::control LABEL unit)

@@ -1,0 +1,151 @@
+#include "fahv/control/registry.hpp"
+
+#include <random>
+
+#include <Eigen/Dense>
+
+#include <gtest/gtest.h>
+
+#include "fahv/control/asmc/asmc_controller.hpp"
+
+namespace fahv::control {
+namespace {
+
+using namespace fahv::model;
+
+// Synthetic but consistent gains: random A, B; P = I so S = B^T.
+synthesis::Gains test_gains() {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  synthesis::Gains g;
+  g.x_trim = State::Zero();
+  g.x_trim(kH) = 85000;
+  g.x_trim(kV) = 7700;
+  g.u_trim = Input(0.27, 0.21);
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j) g.A(i, j) = 0.1 * n(rng);
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 2; ++j) g.B(i, j) = n(rng);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 9; ++j) g.M(i, j) = 0.2 * n(rng);
+  g.G << 1.0, 0.1, -0.2, 0.5;
+  g.Am = g.A - g.B * g.M;
+  g.Bm = g.B * g.G;
+  g.P = StateMatrix::Identity();
+  g.S = g.B.transpose();
+  g.SB_inv = (g.S * g.B).inverse();
+  g.SB_inv_S_Am = g.SB_inv * g.S * g.Am;
+  g.state_scale = State::Constant(2.0);
+  g.S_norm = (g.S * g.state_scale.asDiagonal()).operatorNorm();
+  g.q = 3.0;
+  g.delta = 0.05;
+  return g;
+}
+
+ControllerInput test_input(const synthesis::Gains& g, double offset) {
+  ControllerInput in;
+  in.x = g.x_trim;
+  in.x(kV) += 10.0;
+  in.x(kAlpha) += 0.01;
+  in.xm = in.x;
+  in.xm(kV) -= offset;
+  in.r = Vector2(g.x_trim(kV) + 12.0, g.x_trim(kH) + 30.0);
+  return in;
+}
+
+TEST(Registry, LoadsEveryControllerByName) {
+  for (const auto& name : controller_names()) {
+    const auto c = make_controller(name);
+    ASSERT_TRUE(c);
+    EXPECT_EQ(c->name(), name);
+  }
+  EXPECT_EQ(controller_names(), (std::vector<std::string>{"asmc", "baseline"}));
+}
+
+TEST(Registry, UnknownNameListsTheKnownOnes) {
+  try {
+    make_controller("pid");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown controller 'pid' (known: asmc, baseline)");
+  }
+}
+
+TEST(ModelFollowing, ZeroErrorGivesTheFeedforwardLaw) {
+  const auto g = test_gains();
+  ControllerInput in = test_input(g, 0.0);
+  const ModelFollowing mf = model_following(g, in);
+  EXPECT_TRUE(mf.e.isZero());
+  const Vector2 r_dev(12.0, 30.0);
+  const Input expected = -g.M * (in.x - g.x_trim) + g.G * r_dev;
+  EXPECT_TRUE(mf.u_lin_dev.isApprox(expected, 1e-12));
+}
+
+TEST(Asmc, FirstStepEqualsBaselineAndRhoHatIntegratesEq25) {
+  const auto g = test_gains();
+  ControllerSettings s;
+  s.control_period_s = 1e-3;
+  auto asmc = make_controller("asmc");
+  auto base = make_controller("baseline");
+  asmc->configure(g, s);
+  base->configure(g, s);
+  const ControllerInput in = test_input(g, 0.5);
+  const auto a0 = asmc->compute(in);
+  const auto b0 = base->compute(in);
+  EXPECT_EQ(a0.rho_hat, 0.0);  // rho_hat(0) = 0: no switching term yet
+  EXPECT_TRUE(a0.u.isApprox(b0.u, 1e-14));
+  EXPECT_TRUE(a0.s.isApprox(g.S * (in.x - in.xm), 1e-14));
+  const double e_norm = ((in.x - in.xm).array() / g.state_scale.array()).matrix().norm();
+  const double expected_rho = 1e-3 * g.q * a0.s.norm() * g.S_norm * e_norm;
+  const auto a1 = asmc->compute(in);
+  EXPECT_NEAR(a1.rho_hat, expected_rho, 1e-15);
+  // Eq. 24 switching term with that rho_hat.
+  const Input sw = -g.SB_inv * (g.S_norm * e_norm * a1.rho_hat / (a1.s.norm() + g.delta)) * a1.s;
+  EXPECT_TRUE((a1.u - b0.u).isApprox(sw, 1e-9));
+  // The switching term pushes s towards zero: S B u_sw is anti-parallel to s.
+  EXPECT_LT((g.S * g.B * sw).dot(a1.s), 0.0);
+  asmc->reset();
+  EXPECT_EQ(asmc->compute(in).rho_hat, 0.0);
+}
+
+TEST(Asmc, OwnSectionOverridesQAndDeltaAndRejectsUnknownKeys) {
+  const auto g = test_gains();
+  ControllerSettings s;
+  s.own = config::Section::from_string("q: 0\ndelta: 0.1\n", "sim.yaml");
+  AsmcController c;
+  c.configure(g, s);
+  const auto in = test_input(g, 0.5);
+  c.compute(in);
+  EXPECT_EQ(c.compute(in).rho_hat, 0.0);  // q = 0: no adaptation
+  s.own = config::Section::from_string("gain: 1\n", "sim.yaml");
+  EXPECT_THROW(c.configure(g, s), config::ConfigError);
+}
+
+TEST(Saturation, ClipsEachInput) {
+  Saturation sat;
+  sat.enabled = true;
+  sat.Phi_min = 0.1;
+  sat.Phi_max = 1.0;
+  sat.delta_e_min_rad = -0.3;
+  sat.delta_e_max_rad = 0.3;
+  const Input u = sat.apply(Input(1.5, -0.5));
+  EXPECT_EQ(u(kPhi), 1.0);
+  EXPECT_EQ(u(kDeltaE), -0.3);
+  sat.enabled = false;
+  EXPECT_EQ(sat.apply(Input(1.5, -0.5))(kPhi), 1.5);
+}
+
+TEST(Saturation, InvertedLimitsAreAConfigError) {
+  const auto s = config::Section::from_string(
+      "enabled: true\nPhi_min: 1\nPhi_max: 0.5\ndelta_e_min_deg: -30\ndelta_e_max_deg: 30\n",
+      "sim.yaml");
+  try {
+    load_saturation(s);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'Phi_max'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace fahv::control
