@@ -11,7 +11,23 @@ PeerGuard::PeerGuard(transport::Participant& participant, std::vector<std::strin
     : participant_(participant),
       name_(participant.name()),
       peers_(std::move(peers)),
-      timeout_s_(peer_timeout_s) {}
+      timeout_s_(peer_timeout_s) {
+  // Events arrive on a Fast DDS thread: only record them here.
+  std::weak_ptr<Lost> weak = lost_;
+  participant_.set_peer_callback([weak, watched = peers_](const transport::PeerEvent& ev) {
+    if (ev.kind == transport::PeerEvent::Kind::discovered) return;
+    if (std::find(watched.begin(), watched.end(), ev.name) == watched.end()) return;
+    const auto lost = weak.lock();
+    if (!lost) return;
+    std::lock_guard lock(lost->mutex);
+    if (ev.kind == transport::PeerEvent::Kind::dropped) {
+      lost->dropped.push_back(ev.name);
+    } else {
+      if (lost->left.empty()) lost->first_left = std::chrono::steady_clock::now();
+      lost->left.push_back(ev.name);
+    }
+  });
+}
 
 std::string PeerGuard::seconds(double s) {
   char buf[32];
@@ -21,14 +37,25 @@ std::string PeerGuard::seconds(double s) {
 
 void PeerGuard::check() const {
   if (!armed_) return;
-  const auto lost = participant_.lost_peers();
-  for (const auto& p : peers_) {
-    if (std::find(lost.begin(), lost.end(), p) != lost.end()) {
-      throw LockstepError(name_ + ": peer " + p +
-                              " was lost (its participant left or its lease expired: crashed or "
-                              "killed); stopping",
-                          kExitPeer);
-    }
+  std::lock_guard lock(lost_->mutex);
+  auto join = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (const auto& n : v) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  };
+  if (!lost_->dropped.empty()) {
+    std::string msg = name_ + ": peer " + join(lost_->dropped) +
+                      " was lost (its lease expired: crashed or killed)";
+    if (!lost_->left.empty()) msg += "; " + join(lost_->left) + " left after it";
+    throw LockstepError(msg + "; stopping", kExitPeer);
+  }
+  // A peer that left cleanly may be reacting to a crash we have not seen yet
+  // (the leases expire within milliseconds of each other): wait briefly so the
+  // message names the peer that really failed.
+  if (!lost_->left.empty() &&
+      std::chrono::steady_clock::now() - lost_->first_left > std::chrono::milliseconds(300)) {
+    throw LockstepError(name_ + ": peer " + join(lost_->left) + " left the run before its end; stopping",
+                        kExitPeer);
   }
 }
 

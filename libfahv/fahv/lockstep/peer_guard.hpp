@@ -7,6 +7,8 @@
 #pragma once
 
 #include <chrono>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -81,7 +83,14 @@ class PeerGuard {
 
  private:
   static std::string seconds(double s);
+  struct Lost {
+    std::mutex mutex;
+    std::vector<std::string> dropped;  ///< lease expired: crashed or killed
+    std::vector<std::string> left;     ///< removed its participant
+    std::chrono::steady_clock::time_point first_left{};
+  };
   transport::Participant& participant_;
+  std::shared_ptr<Lost> lost_ = std::make_shared<Lost>();
   std::string name_;
   std::vector<std::string> peers_;
   double timeout_s_;

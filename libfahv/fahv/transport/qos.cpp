@@ -47,7 +47,10 @@ void apply_common(Qos& q, const Settings& s) {
   q.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
   q.liveliness().announcement_period = eprosima::fastrtps::c_TimeInfinite;
   q.ownership().kind = dds::SHARED_OWNERSHIP_QOS;
-  q.data_sharing().automatic();
+  // Data-sharing delivery is off: to a volatile reader it skips samples written
+  // before the reader had matched the writer (a start-up race that lost x_0), while
+  // the RTPS reliability protocol resends them. SHM transport keeps it local and fast.
+  q.data_sharing().off();
   q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
 }
 
@@ -82,6 +85,9 @@ dds::DataWriterQos writer_qos(QosProfile profile) {
   // A full KEEP_ALL history blocks write() this long before it fails.
   q.reliability().max_blocking_time = to_duration(kLockstepMaxBlocking);
   q.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  // Heartbeats every 50 ms so a sample a reader missed is repaired well within
+  // the 2 s peer timeout (the Fast DDS default is 3 s).
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50000000);
   return q;
 }
 
@@ -108,7 +114,8 @@ std::string describe_qos(QosProfile profile) {
   o << "deadline: infinite\n"
     << "lifespan: infinite\n"
     << "liveliness: automatic, lease infinite (peer loss: participant lease 1 s)\n"
-    << "data-sharing: automatic (bounded types; used between processes on one host)\n"
+    << "data-sharing: off (the reliability protocol repairs start-up races; SHM transport on one host)\n"
+    << "heartbeat period: 50 ms (writers)\n"
     << "memory policy: preallocated\n"
     << "publish mode: synchronous\n";
   return o.str();
