@@ -20,7 +20,7 @@ packages=(
   liblapack-dev libblas-dev gfortran libssl-dev
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libzstd-dev liblz4-dev
-  gnuplot-nox nodejs npm
+  gnuplot-nox zstd nodejs npm
 )
 
 log() { printf 'setup: %s\n' "$*"; }

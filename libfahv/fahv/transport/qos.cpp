@@ -85,9 +85,10 @@ dds::DataWriterQos writer_qos(QosProfile profile) {
   // A full KEEP_ALL history blocks write() this long before it fails.
   q.reliability().max_blocking_time = to_duration(kLockstepMaxBlocking);
   q.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
-  // Heartbeats every 50 ms so a sample a reader missed is repaired well within
-  // the 2 s peer timeout (the Fast DDS default is 3 s).
-  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50000000);
+  // Heartbeats every 20 ms: a sample a reader missed is repaired well within the
+  // 2 s peer timeout, and acknowledgements free history slots quickly (the
+  // Fast DDS default is 3 s).
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 20000000);
   return q;
 }
 
@@ -115,7 +116,7 @@ std::string describe_qos(QosProfile profile) {
     << "lifespan: infinite\n"
     << "liveliness: automatic, lease infinite (peer loss: participant lease 1 s)\n"
     << "data-sharing: off (the reliability protocol repairs start-up races; SHM transport on one host)\n"
-    << "heartbeat period: 50 ms (writers)\n"
+    << "heartbeat period: 20 ms (writers)\n"
     << "memory policy: preallocated\n"
     << "publish mode: synchronous\n";
   return o.str();

@@ -10,15 +10,18 @@
 //   has not acknowledged yet; KEEP_ALL turns a lagging reader into back-pressure
 //   on the writer (publish() blocks, then fails with a timeout error), so every
 //   reader that keeps up gets every sample and a reader that does not is
-//   reported instead of losing data. The bound keeps memory preallocated,
-//   which data-sharing needs.
+//   reported instead of losing data. The bound keeps memory preallocated.
+//   Acknowledgements come back with the writer's heartbeats (every 20 ms), so
+//   the bound must hold more than 20 ms of samples at the fastest loop rate:
+//   8192 samples is ~1.6 s at 5000 steps/s (about 1.3 MB per endpoint).
 // clock (/clock)
 //   best effort, volatile, keep last 1 (rmw_qos_profile_clock).
 // both
 //   deadline and lifespan infinite, liveliness AUTOMATIC with infinite lease
 //   (peer loss is detected through the participant lease, participant.hpp),
-//   data-sharing AUTO (used between processes of this host when the type is
-//   bounded: all fahvsim types are), PREALLOCATED memory policy, synchronous
+//   data-sharing OFF (its delivery to volatile readers skips samples written
+//   before the reader matched; the RTPS reliability protocol over the SHM
+//   transport repairs them), PREALLOCATED memory policy, synchronous
 //   publish mode (write() serializes and hands the sample to the transport in
 //   the calling thread: no extra thread wake-up per hop).
 #include <chrono>
@@ -34,7 +37,7 @@
 
 namespace fahv::transport {
 
-inline constexpr std::int32_t kLockstepMaxSamples = 256;
+inline constexpr std::int32_t kLockstepMaxSamples = 8192;
 inline constexpr std::chrono::seconds kLockstepMaxBlocking{5};
 
 eprosima::fastdds::dds::TopicQos topic_qos(QosProfile profile);

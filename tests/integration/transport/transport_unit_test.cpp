@@ -54,7 +54,7 @@ TEST(TransportQos, LockstepIsReliableVolatileKeepAllBounded) {
   EXPECT_EQ(r.resource_limits().max_samples, kLockstepMaxSamples);
   EXPECT_EQ(w.publish_mode().kind, fdds::SYNCHRONOUS_PUBLISH_MODE);
   EXPECT_EQ(w.data_sharing().kind(), fdds::DataSharingKind::OFF);
-  EXPECT_EQ(w.reliable_writer_qos().times.heartbeatPeriod.nanosec, 50000000u);
+  EXPECT_EQ(w.reliable_writer_qos().times.heartbeatPeriod.nanosec, 20000000u);
   EXPECT_EQ(w.endpoint().history_memory_policy, eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE);
   EXPECT_EQ(w.reliability().max_blocking_time.seconds, kLockstepMaxBlocking.count());
 }
