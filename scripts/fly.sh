@@ -126,18 +126,27 @@ start controller_node "$build/controller_node/controller_node" "${common[@]}"
   > >(tee "$out/logs/plant_node.log") 2>&1 &
 pids+=($!); pid_name[$!]="plant_node"
 
-failed="" failed_code=0
-remaining=${#pids[@]}
-while ((remaining > 0)); do
-  wait -n -p done_pid "${pids[@]}"
-  code=$?
-  ((remaining--))
-  name="${pid_name[$done_pid]:-?}"
-  if ((code != 0)) && [[ -z "$failed" ]]; then
-    failed="$name" failed_code=$code
-    # Give the others the peer timeout to notice and stop by themselves.
-    ( sleep 5; for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done ) &
+failed="" failed_code=0 stop_at=""
+declare -A exit_code=()
+while :; do
+  alive=0
+  for p in "${pids[@]}"; do
+    [[ -n "${exit_code[$p]:-}" ]] && continue
+    if kill -0 "$p" 2>/dev/null; then alive=1; continue; fi
+    wait "$p"; code=$?
+    exit_code[$p]=$code
+    if ((code != 0)) && [[ -z "$failed" ]]; then
+      failed="${pid_name[$p]}" failed_code=$code
+      # The others notice a lost peer within 2 s; stop whoever is left after 5 s.
+      stop_at=$(( $(date +%s) + 5 ))
+    fi
+  done
+  ((alive)) || break
+  if [[ -n "$stop_at" ]] && (( $(date +%s) >= stop_at )); then
+    for p in "${pids[@]}"; do [[ -n "${exit_code[$p]:-}" ]] || kill -TERM "$p" 2>/dev/null; done
+    stop_at=$(( $(date +%s) + 2 ))
   fi
+  sleep 0.1
 done
 t1=$(date +%s.%N)
 trap - INT TERM
