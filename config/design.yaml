@@ -19,11 +19,14 @@ trim:
 
 # Scaling x_bar = x ./ state, u_bar = u ./ input: typical magnitudes of each
 # deviation. The LQR, the LMI and every norm of the control law (Eq. 24) use
-# the scaled coordinates.
+# the scaled coordinates. h and V set by the closed-loop study
+# (docs/closed_loop_study.md): the scaling changes the LMI solution P, hence
+# S = B^T P^-1 and the sliding dynamics; h 500 / V 5 cut the drift of x - xm
+# along the sliding manifold in Case II from -7.6 ft/s (h 1000 / V 100) to -0.25 ft/s.
 scaling:
   state:
-    h: 1000.0         # ft
-    V: 100.0          # ft/s
+    h: 500.0          # ft
+    V: 5.0            # ft/s
     alpha: 0.01       # rad
     theta: 0.01       # rad
     Q: 0.01           # rad/s
@@ -36,9 +39,13 @@ scaling:
     delta_e: 0.1      # rad
 
 # LQR of the reference model Am = A - B M (method.md §4): diagonal weights of
-# the scaled state and input, all positive.
+# the scaled state and input, all positive. Closed-loop study: h 3e4 (physical
+# 0.12 /ft^2) and V 250 (10 /(ft/s)^2) give the rigid poles of Am at
+# -1.08 +- 1.52i, -2.19 +- 0.35i, -15.1 1/s, so xm lags the prefiltered Case II
+# command by <= 0.4 ft/s and <= 154 ft (the shipped 1/1 lagged by hundreds of ft/s).
+# Much larger ratios fail the LQR's Riccati-residual check (1e-10).
 lqr:
-  state_weights: {h: 1.0, V: 1.0, alpha: 0.1, theta: 0.1, Q: 0.1, eta1: 0.01, eta1_dot: 0.01, eta2: 0.01, eta2_dot: 0.01}
+  state_weights: {h: 3.0e4, V: 250.0, alpha: 0.01, theta: 0.01, Q: 0.01, eta1: 0.01, eta1_dot: 0.01, eta2: 0.01, eta2_dot: 0.01}
   input_weights: {Phi: 1.0, delta_e: 1.0}
 
 # Theorem 1 (method.md §5). r is the bound ||psi|| <= r ||e|| (scaled norm):
@@ -51,8 +58,12 @@ lmi:
     relative_tolerance: 1.0e-3  # stop when r_hi/r_lo - 1 is below this
   feasibility_tolerance: 1.0e-7 # feasible iff margin t > tol * min(1, 1/r^2) and verified
 
-# Adaptive law (Eq. 24-25). PROVISIONAL: the paper's (q, delta) = (2e7, 0.01)
-# belong to its own scaling; the closed-loop study will set these.
+# Adaptive law (Eq. 24-25). Set by the closed-loop study (the paper's
+# (q, delta) = (2e7, 0.01) belong to its own scaling). Eq. 25 never stops
+# integrating (the model mismatch psi is persistent), and the boundary-layer gain
+# k = ||S|| ||e|| rho_hat / delta diverges on the 1 ms loop once k*dt nears ~2:
+# q small and delta large keep k*dt <= 0.16 over 300 s at the uncertainty corners
+# (0.20 at 600 s). q = 0.01 is still stable (10x margin); q = 1, delta = 1 is not.
 adaptive:
-  q: 1.0        # adaptive gain of d(rho_hat)/dt = q ||s|| ||S|| ||e||
-  delta: 0.05   # boundary layer of s/(||s|| + delta)
+  q: 0.001      # adaptive gain of d(rho_hat)/dt = q ||s|| ||S|| ||e||
+  delta: 10.0   # boundary layer of s/(||s|| + delta)

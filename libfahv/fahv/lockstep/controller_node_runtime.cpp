@@ -2,6 +2,7 @@
 
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/node_runtimes.hpp"
+#include "fahv/lockstep/plant_state_input.hpp"
 #include "fahv/loop/controller_process.hpp"
 #include "fahv/transport/endpoint.hpp"
 
@@ -29,15 +30,7 @@ void run_controller_node(const NodeCommon& c) {
   std::map<std::uint64_t, loop::ReferenceSample> refs;  // references that arrived early
   std::uint64_t expected = 0;
   for (;;) {
-    const auto x = from_message(
-        guard.take(state_reader, "plant state for step " + std::to_string(expected),
-                   std::string(tn::plant)));
-    if (x.step != expected) {
-      throw LockstepError("controller_node: expected the plant state of step " +
-                              std::to_string(expected) + ", received step " +
-                              std::to_string(x.step),
-                          kExitPeer);
-    }
+    const loop::StateSample x = take_plant_state(guard, state_reader, expected);
     if (x.status != loop::PlantStatus::kRunning) break;
     while (refs.find(x.step) == refs.end()) {
       const auto r = from_message(guard.take(reference_reader,

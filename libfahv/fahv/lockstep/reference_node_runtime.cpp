@@ -1,5 +1,6 @@
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/node_runtimes.hpp"
+#include "fahv/lockstep/plant_state_input.hpp"
 #include "fahv/transport/endpoint.hpp"
 
 namespace fahv::lockstep {
@@ -27,15 +28,7 @@ void run_reference_node(const NodeCommon& c) {
   writer.publish(to_message(generator.sample()));
   std::uint64_t expected = 0;
   for (;;) {
-    const auto x = from_message(
-        guard.take(state_reader, "plant state for step " + std::to_string(expected),
-                   std::string(tn::plant)));
-    if (x.step != expected) {
-      throw LockstepError("reference_node: expected the plant state of step " +
-                              std::to_string(expected) + ", received step " +
-                              std::to_string(x.step),
-                          kExitPeer);
-    }
+    const loop::StateSample x = take_plant_state(guard, state_reader, expected);
     if (x.status != loop::PlantStatus::kRunning) break;
     if (x.step + 1 <= last_step) {
       generator.advance();
