@@ -1,0 +1,140 @@
+// bench_recorder_overhead: what recording costs the distributed lockstep loop.
+// In one run, flies the three node processes (reference, controller, plant)
+// without and with recorder_node, alternating, and reads each run's
+// steps_per_second from the plant's --summary-json. Prints every run, the
+// medians and their ratio. Target: recording costs <= 10 % of steps/s.
+//
+//   bench_recorder_overhead [--horizon S] [--rounds N] [--domain D] [--keep DIR]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "process_guard.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using fahv::e2e::ProcessGuard;
+
+std::string bin(const std::string& node) { return std::string(FAHV_BINARY_DIR) + "/" + node + "/" + node; }
+
+double read_steps_per_second(const fs::path& json) {
+  std::ifstream in(json);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(R"("steps_per_second"\s*:\s*([0-9.eE+-]+))"))) {
+    throw std::runtime_error(json.string() + ": no steps_per_second in the plant's summary.");
+  }
+  return std::stod(m[1]);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// One flight; returns the plant's steps/s. Throws naming the node that failed.
+double fly(const fs::path& dir, const fs::path& gains, int domain, double horizon, bool record, int index) {
+  const std::string tag = (record ? "rec" : "norec") + std::to_string(index);
+  const fs::path json = dir / ("summary_" + tag + ".json");
+  std::vector<std::string> common{"--gains", gains.string(), "--domain", std::to_string(domain), "--horizon",
+                                  std::to_string(horizon)};
+  if (record) common.push_back("--with-recorder");
+  std::vector<std::unique_ptr<ProcessGuard>> procs;
+  auto start = [&](const std::string& node, std::vector<std::string> argv) {
+    procs.push_back(std::make_unique<ProcessGuard>(node, std::move(argv), dir / (node + "_" + tag + ".log")));
+  };
+  auto node_argv = [&](const std::string& node, std::vector<std::string> extra) {
+    std::vector<std::string> argv{bin(node)};
+    argv.insert(argv.end(), common.begin(), common.end());
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+  };
+  if (record) {
+    start("recorder_node", {bin("recorder_node"), "--domain", std::to_string(domain), "--out",
+                            (dir / ("run_" + tag + ".mcap")).string()});
+  }
+  start("reference_node", node_argv("reference_node", {}));
+  start("controller_node", node_argv("controller_node", {}));
+  start("plant_node", node_argv("plant_node", {"--summary-json", json.string()}));
+  const auto timeout = std::chrono::milliseconds(static_cast<long>(horizon * 1000 * 20 + 60000));
+  for (auto& p : procs) {
+    const auto code = p->wait_for(timeout);
+    if (!code || *code != 0) {
+      throw std::runtime_error(p->name() + " (" + tag + ") " + (code ? "exited with code " + std::to_string(*code)
+                                                                     : std::string("did not finish")) +
+                               "; log: " + (dir / (p->name() + "_" + tag + ".log")).string());
+    }
+  }
+  return read_steps_per_second(json);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double horizon = 10.0;
+  int rounds = 3;
+  int domain = 165;
+  std::string keep;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "bench_recorder_overhead: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--horizon") horizon = std::stod(next());
+    else if (a == "--rounds") rounds = std::stoi(next());
+    else if (a == "--domain") domain = std::stoi(next());
+    else if (a == "--keep") keep = next();
+    else {
+      std::fprintf(stderr, "usage: bench_recorder_overhead [--horizon S] [--rounds N] [--domain D] [--keep DIR]\n");
+      return 2;
+    }
+  }
+  try {
+    const fs::path dir = keep.empty() ? fs::temp_directory_path() / ("fahv_bench_recorder_" + std::to_string(::getpid()))
+                                      : fs::path(keep);
+    fs::create_directories(dir);
+    const fs::path gains = dir / "gains.yaml";
+    {
+      ProcessGuard synth("synthesis_tool", {bin("synthesis_tool"), "--out", gains.string(), "--quiet"},
+                         dir / "synthesis.log");
+      const auto code = synth.wait_for(std::chrono::minutes(5));
+      if (!code || *code != 0) throw std::runtime_error("synthesis_tool failed; log: " + (dir / "synthesis.log").string());
+    }
+    std::printf("bench_recorder_overhead: horizon %.3g s, %d round(s), DDS domain %d, folder %s\n", horizon, rounds,
+                domain, dir.c_str());
+    std::vector<double> without, with;
+    for (int r = 0; r < rounds; ++r) {
+      // Alternate which goes first, so drift in machine load hits both.
+      for (int j = 0; j < 2; ++j) {
+        const bool record = (r + j) % 2 == 1;
+        const double sps = fly(dir, gains, domain, horizon, record, r);
+        (record ? with : without).push_back(sps);
+        std::printf("  round %d %-14s %10.1f steps/s\n", r, record ? "with recorder" : "without", sps);
+        std::fflush(stdout);
+      }
+    }
+    const double m0 = median(without), m1 = median(with);
+    std::printf("median steps/s without recorder %10.1f\n", m0);
+    std::printf("median steps/s with recorder    %10.1f\n", m1);
+    std::printf("ratio with/without               %10.3f  (overhead %.1f %%, target <= 10 %%)\n", m1 / m0,
+                100.0 * (1.0 - m1 / m0));
+    if (keep.empty()) fs::remove_all(dir);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_recorder_overhead: %s\n", e.what());
+    return 1;
+  }
+}

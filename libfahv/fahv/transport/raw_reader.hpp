@@ -1,0 +1,103 @@
+#pragma once
+// Raw-bytes subscriptions for the recorder: a RawReader subscribes to any DDS
+// topic under any type name and hands every sample's serialized CDR bytes, as
+// received (4-byte encapsulation header included), to a callback. No type
+// knowledge is needed: the registered TopicDataType's deserialize() copies the
+// SerializedPayload.
+//
+// For a fahvsim topic the raw type replaces the participant's generated type of
+// the same name (registered by Participant) and keeps its maximum size, so the
+// reader stays bounded and data-sharing works as for the typed readers.
+//
+// WriterDiscovery reports the topic and type names (and reliability) of every
+// remote writer the participant discovers (DomainParticipantListener::
+// on_publisher_discovery), so a topic can be recorded without knowing its type.
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fahv/transport/participant.hpp"
+#include "fahv/transport/topics.hpp"
+
+namespace eprosima::fastdds::dds {
+class DataReader;
+class DomainParticipantListener;
+}  // namespace eprosima::fastdds::dds
+
+namespace fahv::transport {
+
+struct RawSample {
+  std::vector<std::byte> data;        // serialized CDR, encapsulation header included
+  std::int64_t source_timestamp_ns = 0;  // writer's clock (DDS source timestamp)
+  std::int64_t reception_ns = 0;         // local system clock when taken
+};
+
+struct RawReaderOptions {
+  std::string dds_topic;   // "rt/fahv/plant/state"
+  std::string type_name;   // DDS type name, "fahv_msgs::msg::dds_::PlantState_"
+  QosProfile profile = QosProfile::lockstep;  // lockstep: reliable; clock: best effort
+  // Reader history KEEP_ALL (bounded by the profile's resource limits) even for
+  // the clock profile, so a burst is not collapsed to its last sample.
+  bool keep_all = true;
+};
+
+class RawReader {
+ public:
+  // `on_sample` runs on a Fast DDS thread for every valid sample: keep it short
+  // (the recorder only pushes to a queue). Throws std::runtime_error naming the
+  // topic and type on failure.
+  RawReader(Participant& participant, RawReaderOptions options, std::function<void(RawSample&&)> on_sample);
+  ~RawReader();
+  RawReader(const RawReader&) = delete;
+  RawReader& operator=(const RawReader&) = delete;
+
+  const RawReaderOptions& options() const { return options_; }
+  // Currently matched remote writers, and how many were ever matched.
+  std::size_t matched_count() const;
+  std::size_t total_matched() const;
+
+ private:
+  class Listener;
+  std::shared_ptr<detail::ParticipantCore> participant_;
+  RawReaderOptions options_;
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+struct DiscoveredWriter {
+  std::string dds_topic;
+  std::string type_name;
+  bool reliable = true;
+};
+
+// While alive, wraps the participant's listener (participant discovery keeps
+// going to the Participant) and records every discovered remote writer.
+class WriterDiscovery {
+ public:
+  explicit WriterDiscovery(Participant& participant);
+  ~WriterDiscovery();
+  WriterDiscovery(const WriterDiscovery&) = delete;
+  WriterDiscovery& operator=(const WriterDiscovery&) = delete;
+
+  // The first discovered writer of `dds_topic`, if any.
+  std::optional<DiscoveredWriter> find(const std::string& dds_topic) const;
+
+ private:
+  class Listener;
+  std::shared_ptr<detail::ParticipantCore> participant_;
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DomainParticipantListener* previous_ = nullptr;
+};
+
+// "pkg::msg::dds_::Type_" -> "pkg/msg/Type"; other names are returned unchanged.
+std::string ros_type_from_dds(const std::string& dds_type);
+// "pkg/msg/Type" -> "pkg::msg::dds_::Type_"; a name with "::" is returned unchanged.
+std::string dds_type_from_ros(const std::string& ros_type);
+
+}  // namespace fahv::transport

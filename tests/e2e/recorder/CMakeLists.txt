@@ -1,0 +1,13 @@
+# recorder_node end to end: the lockstep node executables and the recorder as
+# separate processes (DDS domains 150-159), the recording read back by the C++
+# McapReader and the independent npm reader (tools/npm/verify_mcap.mjs).
+find_program(FAHV_NODE_EXECUTABLE node)
+if(NOT FAHV_NODE_EXECUTABLE)
+  set(FAHV_NODE_EXECUTABLE "")  # the npm checks fail and say so
+endif()
+
+fahv_add_gtest(test_recorder_e2e
+  SOURCES recorder_e2e_test.cpp
+  DEPS fahv::recording fahv::transport fahv_msgs LABEL e2e TIMEOUT 240)
+add_dependencies(test_recorder_e2e recorder_node plant_node reference_node controller_node synthesis_tool)
+target_compile_definitions(test_recorder_e2e PRIVATE FAHV_NODE="${FAHV_NODE_EXECUTABLE}")
