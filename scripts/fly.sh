@@ -4,7 +4,7 @@
 # recording, CSVs, plots and the summary.
 #
 #   scripts/fly.sh case1|case2 [--controller asmc|baseline] [--config FILE]
-#                  [--domain N] [--out DIR] [--horizon S] [--no-record] [--no-plots]
+#                  [--domain N] [--out DIR] [--horizon S] [--no-record] [--no-plots] [--trace]
 #
 # Synthesis runs first when the gains are missing or stale (their recorded input
 # hashes differ from the vehicle and design files). A process that fails makes
@@ -18,7 +18,7 @@ die() { printf 'fly: error: %s\n' "$*" >&2; exit 2; }
 usage() { sed -n '4,6p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 case_name="" controller="" config="$repo/config/sim.yaml" domain="${ROS_DOMAIN_ID:-0}"
-out="" horizon="" record=1 plots=1
+out="" horizon="" record=1 plots=1 trace=0
 while (($#)); do
   case "$1" in
     case1|case2) case_name="$1" ;;
@@ -29,6 +29,7 @@ while (($#)); do
     --horizon) horizon="${2:?--horizon needs seconds}"; shift ;;
     --no-record) record=0 ;;
     --no-plots) plots=0 ;;
+    --trace) trace=1 ;;  # full-precision per-step CSV from the plant (~260 MB for 300 s)
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument '$1'" ;;
   esac
@@ -121,8 +122,10 @@ fi
 start reference_node "$build/reference_node/reference_node" "${common[@]}"
 start controller_node "$build/controller_node/controller_node" "${common[@]}"
 # The plant's progress lines go to the terminal and to its log.
+plant_extra=()
+((trace)) && plant_extra=(--trace "$out/trace.csv")
 "$build/plant_node/plant_node" "${common[@]}" --summary-json "$out/summary.json" \
-  --summary-txt "$out/summary.txt" --trace "$out/trace.csv" \
+  --summary-txt "$out/summary.txt" "${plant_extra[@]}" \
   > >(tee "$out/logs/plant_node.log") 2>&1 &
 pids+=($!); pid_name[$!]="plant_node"
 

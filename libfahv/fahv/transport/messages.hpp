@@ -11,6 +11,10 @@
 #include "rosgraph_msgs/msg/Clock.h"
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 
+#include <vector>
+
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
 #include "fahv/transport/topics.hpp"
 
 namespace fahv::transport {
@@ -39,5 +43,17 @@ struct MessageTraits<rosgraph_msgs::msg::Clock> {
   using PubSubType = rosgraph_msgs::msg::ClockPubSubType;
   static constexpr TopicInfo topic = topic::clock;
 };
+
+// One TypeSupport per fahvsim message type (for registration and size look-ups).
+inline std::vector<eprosima::fastdds::dds::TypeSupport> fahvsim_type_supports() {
+  using eprosima::fastdds::dds::TypeSupport;
+  return {
+      TypeSupport(new builtin_interfaces::msg::TimePubSubType()),
+      TypeSupport(new rosgraph_msgs::msg::ClockPubSubType()),
+      TypeSupport(new fahv_msgs::msg::PlantStatePubSubType()),
+      TypeSupport(new fahv_msgs::msg::ReferencePubSubType()),
+      TypeSupport(new fahv_msgs::msg::ControlPubSubType()),
+  };
+}
 
 }  // namespace fahv::transport

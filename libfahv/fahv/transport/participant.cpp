@@ -12,6 +12,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "builtin_interfaces/msg/TimePubSubTypes.h"
+#include "fahv/transport/messages.hpp"
 #include "fahv/transport/qos.hpp"
 #include "fahv_msgs/msg/ControlPubSubTypes.h"
 #include "fahv_msgs/msg/PlantStatePubSubTypes.h"
@@ -98,13 +99,7 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name, const Par
                              " (invalid domain id, or no transport available).");
   }
   try {
-    const std::vector<dds::TypeSupport> types{
-        dds::TypeSupport(new builtin_interfaces::msg::TimePubSubType()),
-        dds::TypeSupport(new rosgraph_msgs::msg::ClockPubSubType()),
-        dds::TypeSupport(new fahv_msgs::msg::PlantStatePubSubType()),
-        dds::TypeSupport(new fahv_msgs::msg::ReferencePubSubType()),
-        dds::TypeSupport(new fahv_msgs::msg::ControlPubSubType()),
-    };
+    const std::vector<dds::TypeSupport> types = fahvsim_type_supports();
     for (const auto& type : types) {
       if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
         throw std::runtime_error("fahv::transport: could not register type " + type.get_type_name() + " on " +

@@ -18,6 +18,7 @@
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 
 #include "builtin_interfaces/msg/TimePubSubTypes.h"
+#include "fahv/transport/messages.hpp"
 #include "fahv/transport/qos.hpp"
 #include "fahv_msgs/msg/ControlPubSubTypes.h"
 #include "fahv_msgs/msg/PlantStatePubSubTypes.h"
@@ -72,13 +73,7 @@ class RawType final : public dds::TopicDataType {
 
 // Maximum serialized size of the fahvsim types (from the generated code).
 std::optional<std::uint32_t> known_max_size(const std::string& type_name) {
-  const std::vector<dds::TypeSupport> types{
-      dds::TypeSupport(new builtin_interfaces::msg::TimePubSubType()),
-      dds::TypeSupport(new rosgraph_msgs::msg::ClockPubSubType()),
-      dds::TypeSupport(new fahv_msgs::msg::PlantStatePubSubType()),
-      dds::TypeSupport(new fahv_msgs::msg::ReferencePubSubType()),
-      dds::TypeSupport(new fahv_msgs::msg::ControlPubSubType()),
-  };
+  const std::vector<dds::TypeSupport> types = fahvsim_type_supports();
   for (const auto& t : types) {
     if (t.get_type_name() == type_name) return t->m_typeSize;
   }
