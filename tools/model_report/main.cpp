@@ -35,9 +35,9 @@ void print_point(const fahv::model::VehicleParams& p, const std::string& title,
   const State xd = state_derivative(p, x, u);
   std::printf("  x_dot:\n");
   for (int i = 0; i < kNumStates; ++i) {
-    std::printf("    d%-9.*s/dt = % .6e %.*s/s\n", static_cast<int>(kStateNames[i].size()),
-                kStateNames[i].data(), xd(i), static_cast<int>(kStateUnits[i].size()),
-                kStateUnits[i].data());
+    std::printf("    d%-9.*s/dt = % .6e %.*s\n", static_cast<int>(kStateNames[i].size()),
+                kStateNames[i].data(), xd(i), static_cast<int>(kStateRateUnits[i].size()),
+                kStateRateUnits[i].data());
   }
   if (jacobians) {
     const Linearization lin = linearize(p, x, u);

@@ -58,6 +58,9 @@ inline constexpr std::array<std::string_view, kNumStates> kStateNames = {
     "h", "V", "alpha", "theta", "Q", "eta1", "eta1_dot", "eta2", "eta2_dot"};
 inline constexpr std::array<std::string_view, kNumStates> kStateUnits = {
     "ft", "ft/s", "rad", "rad", "rad/s", "-", "1/s", "-", "1/s"};
+/// Units of the state derivatives, for reports.
+inline constexpr std::array<std::string_view, kNumStates> kStateRateUnits = {
+    "ft/s", "ft/s^2", "rad/s", "rad/s", "rad/s^2", "1/s", "1/s^2", "1/s", "1/s^2"};
 inline constexpr std::array<std::string_view, kNumInputs> kInputNames = {"Phi", "delta_e"};
 inline constexpr std::array<std::string_view, kNumInputs> kInputUnits = {"-", "rad"};
 
