@@ -15,7 +15,7 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FAHV_BUILD_DIR:-$repo/build}"
 say() { printf 'fly: %s\n' "$*"; }
 die() { printf 'fly: error: %s\n' "$*" >&2; exit 2; }
-usage() { sed -n '4,6p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '6,7p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 case_name="" controller="" config="$repo/config/sim.yaml" domain="${ROS_DOMAIN_ID:-0}"
 out="" horizon="" record=1 plots=1 trace=0
