@@ -7,11 +7,7 @@
 namespace fahv::recording {
 namespace {
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
+std::string_view trim(std::string_view s) { return trim_whitespace(s); }
 
 // "[unit] text" -> unit; otherwise empty.
 std::string leading_unit(std::string_view comment) {

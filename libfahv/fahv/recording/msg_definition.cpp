@@ -6,13 +6,16 @@
 #include <set>
 
 namespace fahv::recording {
-namespace {
 
-std::string_view trim(std::string_view s) {
+std::string_view trim_whitespace(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
   return s;
 }
+
+namespace {
+
+std::string_view trim(std::string_view s) { return trim_whitespace(s); }
 
 Primitive primitive_of(std::string_view t) {
   static const std::map<std::string_view, Primitive> kTypes = {

@@ -14,6 +14,10 @@
 
 namespace fahv::recording {
 
+/// s without leading and trailing white space.
+std::string_view trim_whitespace(std::string_view s);
+
+
 class MsgParseError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
