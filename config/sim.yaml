@@ -8,7 +8,7 @@ loop:
   control_period_s: 0.001    # s. Lockstep period; 0.01 lets Case II diverge with these elastic modes
   horizon_s: 300.0           # s. method.md §7
   startup_timeout_s: 30.0    # s. Waiting for every peer to match before step 0
-  peer_timeout_s: 2.0        # s. A peer silent or lost this long ends the run
+  peer_timeout_s: 1.5        # s. A peer silent this long ends the run (a crashed one: its 1 s participant lease)
   progress_interval_s: 10.0  # s of simulated time between progress lines
 
 plant:

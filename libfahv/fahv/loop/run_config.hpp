@@ -23,7 +23,7 @@ struct LoopSettings {
   double control_period_s = 1e-3;
   double horizon_s = 300.0;
   double startup_timeout_s = 30.0;  ///< waiting for peers to match
-  double peer_timeout_s = 2.0;      ///< a silent or lost peer ends the run after this
+  double peer_timeout_s = 1.5;      ///< a silent peer ends the run after this
   double progress_interval_s = 10.0;  ///< simulated seconds between progress lines
   /// Number of control periods in the horizon (steps 0..N are published).
   std::uint64_t num_steps() const;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
@@ -89,6 +90,14 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name, const Par
   auto& discovery = pq.wire_protocol().builtin.discovery_config;
   discovery.leaseDuration = to_duration(options.lease);
   discovery.leaseDuration_announcementperiod = to_duration(options.announcement_period);
+  // UDPv4 only. Fast DDS's shared-memory transport runs a port health check
+  // (up to 1 s) when it sends to a process that died, which stalled a peer's
+  // publish and its announcements after a kill -9 (so a live node looked
+  // dropped); on loopback UDP is as fast here and sends never block on a dead
+  // reader. It also leaves no /dev/shm segments behind a crashed node.
+  pq.transport().use_builtin_transports = false;
+  pq.transport().user_transports.push_back(
+      std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
 
   // Only on_participant_discovery (not governed by the mask) is wanted here;
   // endpoints have their own listeners.

@@ -82,7 +82,8 @@ void expect_others_stop_after_kill(const std::string& victim, int domain) {
   for (const auto& [name, i] : idx) {
     if (name == victim) continue;
     const double after = std::chrono::duration<double>(g[i].ended - killed_at).count();
-    EXPECT_LT(after, 2.0) << name << " stopped " << after << " s after the kill";
+    EXPECT_LT(after, 2.0) << name << " stopped " << after << " s after the kill; its log:\n"
+                          << g.log(i);
     EXPECT_EQ(g[i].exit_code, 2) << name << ": " << g.log(i);
     EXPECT_NE(g.log(i).find(victim), std::string::npos)
         << name << " does not name " << victim << ": " << g.log(i);
