@@ -6,3 +6,4 @@ target_link_libraries(bench_lockstep PRIVATE fahv::loop fahv_bench_dds_roundtrip
 target_compile_definitions(bench_lockstep PRIVATE
   FAHV_BINARY_DIR="${CMAKE_BINARY_DIR}" FAHV_DEFAULT_SIM="${FAHV_CONFIG_DIR}/sim.yaml")
 add_dependencies(bench_lockstep plant_node reference_node controller_node synthesis_tool)
+target_include_directories(bench_lockstep PRIVATE ${CMAKE_SOURCE_DIR}/benchmarks/support ${CMAKE_SOURCE_DIR}/tests/e2e/recorder)

@@ -16,67 +16,13 @@
 #include <string>
 #include <vector>
 
-#include "process_guard.hpp"
+#include "distributed_flight.hpp"
 
 namespace {
-
 namespace fs = std::filesystem;
+using fahv::bench::median;
+using fahv::bench::node_binary;
 using fahv::e2e::ProcessGuard;
-
-std::string bin(const std::string& node) { return std::string(FAHV_BINARY_DIR) + "/" + node + "/" + node; }
-
-double read_steps_per_second(const fs::path& json) {
-  std::ifstream in(json);
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
-  std::smatch m;
-  if (!std::regex_search(text, m, std::regex(R"("steps_per_second"\s*:\s*([0-9.eE+-]+))"))) {
-    throw std::runtime_error(json.string() + ": no steps_per_second in the plant's summary.");
-  }
-  return std::stod(m[1]);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// One flight; returns the plant's steps/s. Throws naming the node that failed.
-double fly(const fs::path& dir, const fs::path& gains, int domain, double horizon, bool record, int index) {
-  const std::string tag = (record ? "rec" : "norec") + std::to_string(index);
-  const fs::path json = dir / ("summary_" + tag + ".json");
-  std::vector<std::string> common{"--gains", gains.string(), "--domain", std::to_string(domain), "--horizon",
-                                  std::to_string(horizon)};
-  if (record) common.push_back("--with-recorder");
-  std::vector<std::unique_ptr<ProcessGuard>> procs;
-  auto start = [&](const std::string& node, std::vector<std::string> argv) {
-    procs.push_back(std::make_unique<ProcessGuard>(node, std::move(argv), dir / (node + "_" + tag + ".log")));
-  };
-  auto node_argv = [&](const std::string& node, std::vector<std::string> extra) {
-    std::vector<std::string> argv{bin(node)};
-    argv.insert(argv.end(), common.begin(), common.end());
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    return argv;
-  };
-  if (record) {
-    start("recorder_node", {bin("recorder_node"), "--domain", std::to_string(domain), "--out",
-                            (dir / ("run_" + tag + ".mcap")).string()});
-  }
-  start("reference_node", node_argv("reference_node", {}));
-  start("controller_node", node_argv("controller_node", {}));
-  start("plant_node", node_argv("plant_node", {"--summary-json", json.string()}));
-  const auto timeout = std::chrono::milliseconds(static_cast<long>(horizon * 1000 * 20 + 60000));
-  for (auto& p : procs) {
-    const auto code = p->wait_for(timeout);
-    if (!code || *code != 0) {
-      throw std::runtime_error(p->name() + " (" + tag + ") " + (code ? "exited with code " + std::to_string(*code)
-                                                                     : std::string("did not finish")) +
-                               "; log: " + (dir / (p->name() + "_" + tag + ".log")).string());
-    }
-  }
-  return read_steps_per_second(json);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -108,7 +54,7 @@ int main(int argc, char** argv) {
     fs::create_directories(dir);
     const fs::path gains = dir / "gains.yaml";
     {
-      ProcessGuard synth("synthesis_tool", {bin("synthesis_tool"), "--out", gains.string(), "--quiet"},
+      ProcessGuard synth("synthesis_tool", {node_binary("synthesis_tool"), "--out", gains.string(), "--quiet"},
                          dir / "synthesis.log");
       const auto code = synth.wait_for(std::chrono::minutes(5));
       if (!code || *code != 0) throw std::runtime_error("synthesis_tool failed; log: " + (dir / "synthesis.log").string());
@@ -120,7 +66,8 @@ int main(int argc, char** argv) {
       // Alternate which goes first, so drift in machine load hits both.
       for (int j = 0; j < 2; ++j) {
         const bool record = (r + j) % 2 == 1;
-        const double sps = fly(dir, gains, domain, horizon, record, r);
+        const double sps =
+            fahv::bench::fly({.dir = dir, .gains = gains, .config = {}, .domain = domain, .horizon_s = horizon, .record = record}, r);
         (record ? with : without).push_back(sps);
         std::printf("  round %d %-14s %10.1f steps/s\n", r, record ? "with recorder" : "without", sps);
         std::fflush(stdout);
