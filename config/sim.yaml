@@ -10,6 +10,8 @@ loop:
   startup_timeout_s: 30.0    # s. Waiting for every peer to match before step 0
   peer_timeout_s: 1.5        # s. A peer silent this long ends the run (a crashed one: its 1 s participant lease)
   progress_interval_s: 10.0  # s of simulated time between progress lines
+  clock_period_s: 0.05       # s. /clock period (20 Hz), a whole multiple of control_period_s; the
+                             # reference node publishes 2 clock periods ahead of the last tick
 
 plant:
   alpha_limit_deg: 30.0      # deg. |alpha| beyond this leaves the model's domain: the run stops

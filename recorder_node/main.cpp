@@ -287,7 +287,7 @@ class Recorder {
       if (auto w = discovery_.find(it->dds_topic)) {
         std::fprintf(stderr, "recorder_node: %s has type %s: recording it.\n", w->dds_topic.c_str(),
                      w->type_name.c_str());
-        add_stream(w->dds_topic, w->type_name, w->reliable ? tr::QosProfile::lockstep : tr::QosProfile::clock, false,
+        add_stream(w->dds_topic, w->type_name, w->reliable ? tr::QosProfile::lockstep : tr::QosProfile::best_effort, false,
                    tr::ros_type_from_dds(w->type_name));
         it = pending_.erase(it);
       } else {

@@ -1,10 +1,12 @@
 // The run loop of each lockstep node over DDS (method of the loop: see
 // fahv/loop). Step k:
-//   plant_node       publishes x_k at t_k (and /clock), waits for u_k, holds it
-//                    over [t_k, t_k+1), integrates, publishes x_k+1
-//   reference_node   publishes r_0 and xm_0 at start, then r_k+1 on receiving x_k
-//                    (it never needs x, so it runs one step ahead and stays off
-//                    the plant-controller critical path)
+//   plant_node       publishes x_k at t_k (and /clock every clock period), waits
+//                    for u_k, holds it over [t_k, t_k+1), integrates, publishes
+//                    x_k+1
+//   reference_node   the reference is open loop, so it runs ahead: r_0 .. r_W at
+//                    start, then up to r_k+W on each /clock tick t_k (W = two
+//                    clock periods), in bursts; it never reads x and stays off
+//                    the plant-controller critical path
 //   controller_node  on x_k and r_k (same step) publishes u_k for exactly step k
 // The plant's last sample has status "finished" (or "aborted"); every node then
 // ends. Each function returns normally at the end of the run and throws

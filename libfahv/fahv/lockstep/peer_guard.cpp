@@ -35,6 +35,20 @@ std::string PeerGuard::seconds(double s) {
   return buf;
 }
 
+namespace {
+// A peer that left cleanly may be reacting to a crash not seen here yet (the
+// leases expire within milliseconds of each other): wait this long before
+// deciding why it left, so that a message names the peer that really failed.
+constexpr auto kLeftGrace = std::chrono::milliseconds(300);
+}  // namespace
+
+bool PeerGuard::ended_by(const std::string& peer) const {
+  std::lock_guard lock(lost_->mutex);
+  return lost_->dropped.empty() &&
+         std::find(lost_->left.begin(), lost_->left.end(), peer) != lost_->left.end() &&
+         std::chrono::steady_clock::now() - lost_->first_left > kLeftGrace;
+}
+
 void PeerGuard::check() const {
   if (!armed_) return;
   std::lock_guard lock(lost_->mutex);
@@ -49,11 +63,7 @@ void PeerGuard::check() const {
     if (!lost_->left.empty()) msg += "; " + join(lost_->left) + " left after it";
     throw LockstepError(msg + "; stopping", kExitPeer);
   }
-  // A peer that left cleanly may be reacting to a crash we have not seen yet
-  // (the leases expire within milliseconds of each other): wait briefly so the
-  // message names the peer that really failed.
-  if (!lost_->left.empty() &&
-      std::chrono::steady_clock::now() - lost_->first_left > std::chrono::milliseconds(300)) {
+  if (!lost_->left.empty() && std::chrono::steady_clock::now() - lost_->first_left > kLeftGrace) {
     throw LockstepError(name_ + ": peer " + join(lost_->left) + " left the run before its end; stopping",
                         kExitPeer);
   }

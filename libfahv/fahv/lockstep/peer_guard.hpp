@@ -9,6 +9,7 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,6 +60,26 @@ class PeerGuard {
   /// Waits for the next sample on `reader`, checking the peers every 50 ms.
   template <class T>
   T take(transport::Reader<T>& reader, const std::string& what, const std::string& from) const {
+    return *take_impl(reader, what, from, nullptr);
+  }
+
+  /// As take(), but returns nullopt once `ender` has left the run cleanly
+  /// (removed its participant, nobody dropped): for a node whose run ends when
+  /// that peer ends it (the reference node, with the plant).
+  template <class T>
+  std::optional<T> take_unless_ended(transport::Reader<T>& reader, const std::string& what,
+                                     const std::string& from, const std::string& ender) const {
+    return take_impl(reader, what, from, &ender);
+  }
+
+  const std::string& name() const { return name_; }
+
+ private:
+  static std::string seconds(double s);
+
+  template <class T>
+  std::optional<T> take_impl(transport::Reader<T>& reader, const std::string& what, const std::string& from,
+                             const std::string* ender) const {
     T out;
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -70,6 +91,7 @@ class PeerGuard {
       if (transport::stop_requested()) {
         throw LockstepError(name_ + ": interrupted while waiting for " + what, kExitInterrupted);
       }
+      if (ender != nullptr && ended_by(*ender)) return std::nullopt;
       check();
       if (std::chrono::steady_clock::now() >= deadline) {
         throw LockstepError(name_ + ": no " + what + " from " + from + " within " +
@@ -78,11 +100,8 @@ class PeerGuard {
       }
     }
   }
-
-  const std::string& name() const { return name_; }
-
- private:
-  static std::string seconds(double s);
+  /// `peer` left cleanly, nobody dropped, and the grace period has passed.
+  bool ended_by(const std::string& peer) const;
   struct Lost {
     std::mutex mutex;
     std::vector<std::string> dropped;  ///< lease expired: crashed or killed

@@ -26,17 +26,19 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   transport::Reader<fahv_msgs::msg::Control> control_reader(participant);
   transport::Reader<fahv_msgs::msg::Reference> reference_reader(participant);
 
-  std::vector<std::string> state_readers = {std::string(tn::reference), std::string(tn::controller)};
-  state_readers.insert(state_readers.end(), c.extra_subscribers.begin(), c.extra_subscribers.end());
+  // x_k goes to the controller; the reference node only needs /clock (it runs
+  // ahead of the plant, paced by the ticks).
+  auto with_extras = [&](std::vector<std::string> v) {
+    v.insert(v.end(), c.extra_subscribers.begin(), c.extra_subscribers.end());
+    return v;
+  };
   PeerGuard guard(participant, {std::string(tn::reference), std::string(tn::controller)},
                   cfg.loop.peer_timeout_s);
-  guard.wait_matched({{&state_writer, state_readers},
+  guard.wait_matched({{&state_writer, with_extras({std::string(tn::controller)})},
+                      {&clock_writer, with_extras({std::string(tn::reference)})},
                       {&control_reader, {std::string(tn::controller)}},
                       {&reference_reader, {std::string(tn::reference)}}},
                      cfg.loop.startup_timeout_s);
-  if (!c.extra_subscribers.empty()) {
-    guard.wait_matched({{&clock_writer, c.extra_subscribers}}, cfg.loop.startup_timeout_s);
-  }
 
   loop::SummaryAccumulator acc(cfg.controller.name, reference::case_name(cfg.reference.which),
                                cfg.loop.control_period_s);
@@ -62,9 +64,13 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
     }
   };
 
+  // /clock every clock_every() steps and at the last step (finished or aborted).
+  const std::uint64_t clock_every = cfg.loop.clock_every();
   auto publish = [&](const loop::StateSample& x) {
     state_writer.publish(to_message(x));
-    clock_writer.publish(clock_message(x.t));
+    if (x.step % clock_every == 0 || x.status != loop::PlantStatus::kRunning) {
+      clock_writer.publish(clock_message(x.t));
+    }
   };
 
   publish(plant.current());
@@ -83,6 +89,8 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
                               ", received step " + std::to_string(u.step) + " from controller_node",
                           kExitPeer);
     }
+    // x_k+1 first: the bookkeeping of step k below overlaps the controller's work.
+    publish(plant.advance(u));
     const loop::ReferenceSample r = reference_for(x.step);
     acc.add(x, r);
     acc.add(u);
@@ -96,13 +104,13 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
                    x.t, cfg.loop.horizon_s, acc.last_e_V(), acc.last_e_h(), x.t / wall,
                    static_cast<double>(x.step) / wall);
     }
-    publish(plant.advance(u));
   }
   guard.disarm();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  // Let every reader acknowledge the last sample before the writer goes away.
+  // Let every reader acknowledge the last sample before the writers go away.
   state_writer.wait_for_acknowledgments(std::chrono::seconds(2));
+  clock_writer.wait_for_acknowledgments(std::chrono::seconds(2));
 
   loop::RunSummary s = acc.summary();
   s.mode = "distributed";

@@ -1,6 +1,8 @@
+#include <algorithm>
+#include <cmath>
+
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/node_runtimes.hpp"
-#include "fahv/lockstep/plant_state_input.hpp"
 #include "fahv/transport/endpoint.hpp"
 
 namespace fahv::lockstep {
@@ -13,28 +15,42 @@ void run_reference_node(const NodeCommon& c) {
       reference::ReferenceModel{c.gains.x_trim, c.gains.u_trim, c.gains.Am, c.gains.Bm},
       cfg.reference, c.nominal, cfg.loop.control_period_s);
   const std::uint64_t last_step = cfg.loop.num_steps();
+  const std::uint64_t lookahead = cfg.loop.reference_lookahead_steps();
 
   transport::Participant participant(c.domain_id, std::string(tn::reference));
   transport::Writer<fahv_msgs::msg::Reference> writer(participant);
-  transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant);
+  transport::Reader<rosgraph_msgs::msg::Clock> clock_reader(participant);
   std::vector<std::string> readers = {std::string(tn::plant), std::string(tn::controller)};
   readers.insert(readers.end(), c.extra_subscribers.begin(), c.extra_subscribers.end());
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::controller)},
                   cfg.loop.peer_timeout_s);
-  guard.wait_matched({{&writer, readers}, {&state_reader, {std::string(tn::plant)}}},
+  guard.wait_matched({{&writer, readers}, {&clock_reader, {std::string(tn::plant)}}},
                      cfg.loop.startup_timeout_s);
 
-  // Step 0 now; step k+1 on receiving x_k (one step ahead of the plant).
+  // The reference is open loop (it depends on t only), so it can run ahead of
+  // the plant: r_0 .. r_W now, then on each /clock tick t_k up to r_{k+W}
+  // (W = two clock periods). The controller still answers u_k only with r_k,
+  // so simulated time cannot pass a step this node has not done.
+  std::uint64_t published = 0;
   writer.publish(to_message(generator.sample()));
-  std::uint64_t expected = 0;
-  for (;;) {
-    const loop::StateSample x = take_plant_state(guard, state_reader, expected);
-    if (x.status != loop::PlantStatus::kRunning) break;
-    if (x.step + 1 <= last_step) {
+  auto publish_up_to = [&](std::uint64_t step) {
+    for (step = std::min(step, last_step); published < step; ++published) {
       generator.advance();
       writer.publish(to_message(generator.sample()));
     }
-    ++expected;
+  };
+  publish_up_to(lookahead);
+  for (;;) {
+    // The run ends at the last tick, or earlier when the plant ends it
+    // (aborted: it reports why) and leaves.
+    const auto tick = guard.take_unless_ended(clock_reader, "/clock tick after t = " +
+                                                                std::to_string(published) + " steps",
+                                              std::string(tn::plant), std::string(tn::plant));
+    if (!tick) break;
+    const double t = tick->clock().sec() + 1e-9 * tick->clock().nanosec();
+    const auto k = static_cast<std::uint64_t>(std::max(0LL, std::llround(t / cfg.loop.control_period_s)));
+    if (k >= last_step) break;
+    publish_up_to(k + lookahead);
   }
   guard.disarm();
   writer.wait_for_acknowledgments(std::chrono::seconds(2));

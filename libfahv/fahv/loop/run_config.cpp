@@ -1,6 +1,8 @@
 #include "fahv/loop/run_config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "fahv/control/registry.hpp"
 
@@ -8,6 +10,10 @@ namespace fahv::loop {
 
 std::uint64_t LoopSettings::num_steps() const {
   return static_cast<std::uint64_t>(std::llround(horizon_s / control_period_s));
+}
+
+std::uint64_t LoopSettings::clock_every() const {
+  return static_cast<std::uint64_t>(std::max(1LL, std::llround(clock_period_s / control_period_s)));
 }
 
 control::ControllerSettings RunConfig::controller_settings() const {
@@ -59,6 +65,25 @@ RunConfig load_run_config(const std::filesystem::path& file, const RunOverrides&
   rc.loop.startup_timeout_s = loop.positive("startup_timeout_s");
   rc.loop.peer_timeout_s = loop.positive("peer_timeout_s");
   rc.loop.progress_interval_s = loop.positive("progress_interval_s");
+  rc.loop.clock_period_s = loop.positive("clock_period_s");
+  {
+    auto text = [](double v) {
+      std::ostringstream o;
+      o << v;
+      return o.str();
+    };
+    const double ratio = rc.loop.clock_period_s / rc.loop.control_period_s;
+    if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+      loop.fail("clock_period_s", text(rc.loop.clock_period_s),
+                "a whole multiple (>= 1) of loop.control_period_s = " + text(rc.loop.control_period_s) + " s");
+    }
+    // The reference node waits at most peer_timeout_s for the next tick.
+    if (rc.loop.clock_period_s > 0.1 * rc.loop.peer_timeout_s) {
+      loop.fail("clock_period_s", text(rc.loop.clock_period_s),
+                "at most a tenth of loop.peer_timeout_s = " + text(rc.loop.peer_timeout_s) +
+                    " s (the reference node stops when no /clock tick comes for that long)");
+    }
+  }
   loop.finish();
   if (overrides.horizon_s) {
     if (!(*overrides.horizon_s > 0.0)) {

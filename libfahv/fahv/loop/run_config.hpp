@@ -25,8 +25,17 @@ struct LoopSettings {
   double startup_timeout_s = 30.0;  ///< waiting for peers to match
   double peer_timeout_s = 1.5;      ///< a silent peer ends the run after this
   double progress_interval_s = 10.0;  ///< simulated seconds between progress lines
+  /// /clock publication period, a whole number of control periods. The
+  /// reference node paces its look-ahead window on /clock.
+  double clock_period_s = 0.05;
   /// Number of control periods in the horizon (steps 0..N are published).
   std::uint64_t num_steps() const;
+  /// Control periods between two /clock ticks (>= 1).
+  std::uint64_t clock_every() const;
+  /// How far ahead of the last /clock tick the reference node publishes, in
+  /// steps: two clock periods, so the controller never waits for a reference
+  /// while the next tick is on its way.
+  std::uint64_t reference_lookahead_steps() const { return 2 * clock_every(); }
 };
 
 struct PlantSettings {

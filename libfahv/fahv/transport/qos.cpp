@@ -13,14 +13,17 @@ struct Settings {
   bool keep_all;
   std::int32_t depth;        // KEEP_LAST depth (ignored with KEEP_ALL)
   std::int32_t max_samples;  // resource limits
+  bool asynchronous;         // writer publish mode
 };
 
 Settings settings(QosProfile profile) {
   switch (profile) {
     case QosProfile::lockstep:
-      return {true, true, 1, kLockstepMaxSamples};
-    case QosProfile::clock:
-      return {false, false, 1, 1};
+      return {true, true, 1, kLockstepMaxSamples, false};
+    case QosProfile::lookahead:
+      return {true, true, 1, kLockstepMaxSamples, true};
+    case QosProfile::best_effort:
+      return {false, false, 1, 1, false};
   }
   throw std::invalid_argument("fahv::transport: unknown QoS profile.");
 }
@@ -49,7 +52,8 @@ void apply_common(Qos& q, const Settings& s) {
   q.ownership().kind = dds::SHARED_OWNERSHIP_QOS;
   // Data-sharing delivery is off: to a volatile reader it skips samples written
   // before the reader had matched the writer (a start-up race that lost x_0), while
-  // the RTPS reliability protocol resends them. SHM transport keeps it local and fast.
+  // the RTPS reliability protocol resends them; measured, it was also slower
+  // here than UDP loopback.
   q.data_sharing().off();
   q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
 }
@@ -59,7 +63,8 @@ void apply_common(Qos& q, const Settings& s) {
 std::string_view to_string(QosProfile profile) {
   switch (profile) {
     case QosProfile::lockstep: return "lockstep";
-    case QosProfile::clock: return "clock";
+    case QosProfile::lookahead: return "lookahead";
+    case QosProfile::best_effort: return "best_effort";
   }
   return "unknown";
 }
@@ -84,7 +89,11 @@ dds::DataWriterQos writer_qos(QosProfile profile) {
   apply_common(q, s);
   // A full KEEP_ALL history blocks write() this long before it fails.
   q.reliability().max_blocking_time = to_duration(kLockstepMaxBlocking);
-  q.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  // Synchronous: write() hands the sample to the transport in the calling
+  // thread (no extra wake-up per hop). Asynchronous (lookahead): write() only
+  // queues it and Fast DDS's sender thread packs what is queued into as few
+  // datagrams as fit, so a burst costs each reader one wake-up, not one per sample.
+  q.publish_mode().kind = s.asynchronous ? dds::ASYNCHRONOUS_PUBLISH_MODE : dds::SYNCHRONOUS_PUBLISH_MODE;
   // Heartbeats every 20 ms: a sample a reader missed is repaired well within the
   // 2 s peer timeout, and acknowledgements free history slots quickly (the
   // Fast DDS default is 3 s).
@@ -115,10 +124,11 @@ std::string describe_qos(QosProfile profile) {
   o << "deadline: infinite\n"
     << "lifespan: infinite\n"
     << "liveliness: automatic, lease infinite (peer loss: participant lease 1 s)\n"
-    << "data-sharing: off (the reliability protocol repairs start-up races; SHM transport on one host)\n"
+    << "data-sharing: off (the reliability protocol repairs start-up races; UDPv4 transport)\n"
     << "heartbeat period: 20 ms (writers)\n"
     << "memory policy: preallocated\n"
-    << "publish mode: synchronous\n";
+    << "publish mode: " << (s.asynchronous ? "asynchronous (bursts packed into few datagrams)" : "synchronous")
+    << "\n";
   return o.str();
 }
 

@@ -2,7 +2,7 @@
 // Every QoS setting of every fahvsim topic, explicit (Fast DDS defaults differ
 // from ROS 2's and between writer and reader).
 //
-// lockstep (state, reference, control)
+// lockstep (state, control, clock)
 //   reliable, volatile, KEEP_ALL bounded by resource limits (max_samples =
 //   kLockstepMaxSamples), writer blocks up to kLockstepMaxBlocking when every
 //   slot holds an unacknowledged sample. Why KEEP_ALL rather than KEEP_LAST n:
@@ -14,16 +14,23 @@
 //   Acknowledgements come back with the writer's heartbeats (every 20 ms), so
 //   the bound must hold more than 20 ms of samples at the fastest loop rate:
 //   8192 samples is ~1.6 s at 5000 steps/s (about 1.3 MB per endpoint).
-// clock (/clock)
-//   best effort, volatile, keep last 1 (rmw_qos_profile_clock).
-// both
+//   /clock is reliable too (rmw_qos_profile_clock is best effort): the
+//   reference node paces itself on it, and a lost tick would stall the loop.
+//   A reliable writer still matches ROS 2's best-effort /clock subscriptions.
+//   Synchronous publish mode: write() hands the sample to the transport in the
+//   calling thread, no extra thread wake-up per hop.
+// lookahead (reference)
+//   as lockstep, but asynchronous publish mode: the reference node publishes a
+//   window of samples ahead of the plant in bursts, and Fast DDS's sender
+//   thread packs a burst into few datagrams (one reader wake-up per burst).
+// best_effort (topics the recorder records from a best-effort writer)
+//   best effort, volatile, keep last 1.
+// all
 //   deadline and lifespan infinite, liveliness AUTOMATIC with infinite lease
 //   (peer loss is detected through the participant lease, participant.hpp),
 //   data-sharing OFF (its delivery to volatile readers skips samples written
-//   before the reader matched; the RTPS reliability protocol over the SHM
-//   transport repairs them), PREALLOCATED memory policy, synchronous
-//   publish mode (write() serializes and hands the sample to the transport in
-//   the calling thread: no extra thread wake-up per hop).
+//   before the reader matched; the RTPS reliability protocol repairs them),
+//   PREALLOCATED memory policy.
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -53,7 +60,7 @@ std::string describe_qos(QosProfile profile);
 // 9223372036 / nsec 854775807).
 std::string offered_qos_profiles_yaml(QosProfile profile);
 
-// Short name: "lockstep" / "clock".
+// Short name: "lockstep" / "lookahead" / "best_effort".
 std::string_view to_string(QosProfile profile);
 
 }  // namespace fahv::transport

@@ -41,7 +41,7 @@ struct RawSample {
 struct RawReaderOptions {
   std::string dds_topic;   // "rt/fahv/plant/state"
   std::string type_name;   // DDS type name, "fahv_msgs::msg::dds_::PlantState_"
-  QosProfile profile = QosProfile::lockstep;  // lockstep: reliable; clock: best effort
+  QosProfile profile = QosProfile::lockstep;  // lockstep / lookahead: reliable; best_effort
   // Reader history KEEP_ALL (bounded by the profile's resource limits) even for
   // the clock profile, so a burst is not collapsed to its last sample.
   bool keep_all = true;

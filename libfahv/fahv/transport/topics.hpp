@@ -10,8 +10,9 @@ namespace fahv::transport {
 
 // Which QoS profile a topic uses (see qos.hpp).
 enum class QosProfile {
-  lockstep,  // state, reference, control: reliable, lossless
-  clock,     // /clock: best effort, keep last 1, as ROS 2
+  lockstep,     // state, control, clock: reliable, lossless, synchronous
+  lookahead,    // reference: as lockstep, asynchronous (bursts share datagrams)
+  best_effort,  // other topics the recorder finds with a best-effort writer
 };
 
 struct TopicInfo {
@@ -36,13 +37,13 @@ inline constexpr TopicInfo plant_state{
     "fahv_msgs::msg::dds_::PlantState_", node::plant, QosProfile::lockstep};
 inline constexpr TopicInfo reference{
     "rt/fahv/reference", "/fahv/reference", "fahv_msgs/msg/Reference",
-    "fahv_msgs::msg::dds_::Reference_", node::reference, QosProfile::lockstep};
+    "fahv_msgs::msg::dds_::Reference_", node::reference, QosProfile::lookahead};
 inline constexpr TopicInfo control{
     "rt/fahv/control", "/fahv/control", "fahv_msgs/msg/Control",
     "fahv_msgs::msg::dds_::Control_", node::controller, QosProfile::lockstep};
 inline constexpr TopicInfo clock{
     "rt/clock", "/clock", "rosgraph_msgs/msg/Clock",
-    "rosgraph_msgs::msg::dds_::Clock_", node::plant, QosProfile::clock};
+    "rosgraph_msgs::msg::dds_::Clock_", node::plant, QosProfile::lockstep};
 
 inline constexpr std::array<TopicInfo, 4> all{plant_state, reference, control, clock};
 }  // namespace topic

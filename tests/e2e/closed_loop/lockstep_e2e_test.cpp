@@ -114,7 +114,11 @@ TEST(LockstepE2E, StartUpTimeoutNamesTheMissingPeers) {
   EXPECT_EQ(g[p].exit_code, 2);
   const std::string log = g.log(p);
   EXPECT_NE(log.find("peers missing after 1 s"), std::string::npos) << log;
-  EXPECT_NE(log.find("missing: reference_node, controller_node"), std::string::npos) << log;
+  EXPECT_NE(log.find("no subscriber matched on rt/fahv/plant/state (missing: controller_node)"), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("no subscriber matched on rt/clock (missing: reference_node)"), std::string::npos) << log;
+  EXPECT_NE(log.find("no publisher matched on rt/fahv/reference (missing: reference_node)"), std::string::npos)
+      << log;
 }
 
 TEST(LockstepE2E, BadConfigurationIsAClearErrorNamingFileAndKey) {

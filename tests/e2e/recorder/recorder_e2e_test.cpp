@@ -44,13 +44,15 @@ using fahv::recording::testing::run_node_verifier;
 
 std::string bin(const std::string& node) { return std::string(FAHV_BINARY_DIR) + "/" + node + "/" + node; }
 
-double config_period_s() {
+// A number of the loop section of the shipped sim.yaml, e.g. "control_period_s".
+double config_loop_value(const std::string& key) {
   std::ifstream in(std::string(FAHV_CONFIG_DIR) + "/sim.yaml");
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   std::smatch m;
-  if (!std::regex_search(text, m, std::regex(R"(control_period_s:\s*([0-9.eE+-]+))"))) return 0.0;
+  if (!std::regex_search(text, m, std::regex(key + R"(:\s*([0-9.eE+-]+))"))) return 0.0;
   return std::stod(m[1]);
 }
+double config_period_s() { return config_loop_value("control_period_s"); }
 
 // A distributed run in its own folder: gains, logs, trace, recording.
 class Flight {
@@ -211,10 +213,15 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
   const McapReader reader(run.mcap());
   EXPECT_EQ(reader.summary().source, SummarySource::summary) << reader.summary().recovery_reason;
   EXPECT_EQ(reader.summary().profile, "ros2");
+  // /clock ticks at steps 0, every, 2 every, ... and at the last step.
+  const auto every = static_cast<std::uint64_t>(
+      std::llround(config_loop_value("clock_period_s") / config_period_s()));
+  ASSERT_GE(every, 1u);
+  const std::uint64_t ticks = n / every + 1 + (n % every != 0 ? 1 : 0);
   std::map<std::string, std::uint64_t> expected{{"/fahv/plant/state", n + 1},
                                                 {"/fahv/reference", n + 1},
                                                 {"/fahv/control", n},
-                                                {"/clock", n + 1}};
+                                                {"/clock", ticks}};
   EXPECT_EQ(counts_by_topic(reader), expected);
   EXPECT_EQ(counted_by_scan(reader), expected);
   for (const auto& [id, ch] : reader.summary().channels) {
@@ -251,7 +258,7 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
   const Json root = JsonParser(r.out).parse();
   EXPECT_EQ(root["mode"].text, "indexed");
   EXPECT_EQ(root["profile"].text, "ros2");
-  EXPECT_EQ(root["messageCount"].number(), static_cast<double>(4 * n + 3));
+  EXPECT_EQ(root["messageCount"].number(), static_cast<double>(3 * n + 2 + ticks));
   for (const auto& [topic, count] : expected) {
     EXPECT_EQ(root["topics"][topic]["count"].number(), static_cast<double>(count)) << topic;
     EXPECT_EQ(root["topics"][topic]["messages"].items.size(), count) << topic;

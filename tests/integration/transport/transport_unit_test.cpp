@@ -59,9 +59,27 @@ TEST(TransportQos, LockstepIsReliableVolatileKeepAllBounded) {
   EXPECT_EQ(w.reliability().max_blocking_time.seconds, kLockstepMaxBlocking.count());
 }
 
-TEST(TransportQos, ClockIsBestEffortKeepLast1) {
-  const auto w = writer_qos(QosProfile::clock);
-  const auto r = reader_qos(QosProfile::clock);
+TEST(TransportQos, ReferenceIsLockstepButAsynchronous) {
+  EXPECT_EQ(topic::reference.qos, QosProfile::lookahead);
+  EXPECT_EQ(topic::plant_state.qos, QosProfile::lockstep);
+  EXPECT_EQ(topic::control.qos, QosProfile::lockstep);
+  const auto w = writer_qos(QosProfile::lookahead);
+  const auto lockstep = writer_qos(QosProfile::lockstep);
+  EXPECT_EQ(w.publish_mode().kind, fdds::ASYNCHRONOUS_PUBLISH_MODE);
+  EXPECT_EQ(w.reliability().kind, lockstep.reliability().kind);
+  EXPECT_EQ(w.history().kind, lockstep.history().kind);
+  EXPECT_EQ(w.resource_limits().max_samples, lockstep.resource_limits().max_samples);
+  EXPECT_EQ(offered_qos_profiles_yaml(QosProfile::lookahead), offered_qos_profiles_yaml(QosProfile::lockstep));
+  EXPECT_NE(describe_qos(QosProfile::lookahead).find("publish mode: asynchronous"), std::string::npos);
+}
+
+TEST(TransportQos, ClockIsReliableSoTheReferenceCanPaceOnIt) {
+  EXPECT_EQ(topic::clock.qos, QosProfile::lockstep);
+}
+
+TEST(TransportQos, BestEffortIsKeepLast1) {
+  const auto w = writer_qos(QosProfile::best_effort);
+  const auto r = reader_qos(QosProfile::best_effort);
   EXPECT_EQ(w.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(r.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
@@ -72,15 +90,15 @@ TEST(TransportQos, ClockIsBestEffortKeepLast1) {
 
 TEST(TransportQos, OfferedQosProfilesYamlIsRosbag2Style) {
   const std::string lockstep = offered_qos_profiles_yaml(QosProfile::lockstep);
-  const std::string clock = offered_qos_profiles_yaml(QosProfile::clock);
+  const std::string best_effort = offered_qos_profiles_yaml(QosProfile::best_effort);
   EXPECT_EQ(lockstep.rfind("- history: 2\n  depth: 0\n  reliability: 1\n  durability: 2\n", 0), 0u) << lockstep;
-  EXPECT_EQ(clock.rfind("- history: 1\n  depth: 1\n  reliability: 2\n  durability: 2\n", 0), 0u) << clock;
+  EXPECT_EQ(best_effort.rfind("- history: 1\n  depth: 1\n  reliability: 2\n  durability: 2\n", 0), 0u) << best_effort;
   for (const char* key : {"deadline:", "lifespan:", "liveliness: 1", "liveliness_lease_duration:",
                           "avoid_ros_namespace_conventions: false", "sec: 9223372036", "nsec: 854775807"}) {
     EXPECT_NE(lockstep.find(key), std::string::npos) << key;
   }
   EXPECT_NE(describe_qos(QosProfile::lockstep).find("reliability: reliable"), std::string::npos);
-  EXPECT_NE(describe_qos(QosProfile::clock).find("keep last 1"), std::string::npos);
+  EXPECT_NE(describe_qos(QosProfile::best_effort).find("keep last 1"), std::string::npos);
 }
 
 TEST(TransportConversions, ToTime) {

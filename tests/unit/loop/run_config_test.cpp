@@ -40,6 +40,8 @@ TEST(RunConfig, ShippedFileLoads) {
   EXPECT_EQ(c.loop.control_period_s, 0.001);
   EXPECT_EQ(c.loop.horizon_s, 300.0);
   EXPECT_EQ(c.loop.num_steps(), 300000u);
+  EXPECT_EQ(c.loop.clock_every(), 50u);
+  EXPECT_EQ(c.loop.reference_lookahead_steps(), 100u);
   EXPECT_EQ(c.controller.name, "asmc");
   EXPECT_TRUE(c.plant.uncertainty.nominal());
   EXPECT_FALSE(c.plant.disturbance.enabled);
@@ -56,6 +58,19 @@ TEST(RunConfig, OverridesApply) {
   EXPECT_EQ(c.reference.which, reference::Case::kCase2);
   EXPECT_EQ(c.controller.name, "baseline");
   EXPECT_EQ(c.loop.num_steps(), 2500u);
+}
+
+TEST(RunConfig, ClockPeriodMustBeAWholeNumberOfControlPeriods) {
+  EXPECT_NE(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.0015").find(
+                "key 'loop.clock_period_s' = '0.0015': expected a whole multiple (>= 1) of "
+                "loop.control_period_s = 0.001 s"),
+            std::string::npos);
+  EXPECT_NE(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.0005").find("key 'loop.clock_period_s'"),
+            std::string::npos);
+  EXPECT_EQ(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.001"), "");
+  EXPECT_NE(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.5 ").find(
+                "key 'loop.clock_period_s' = '0.5': expected at most a tenth of loop.peer_timeout_s = 1.5 s"),
+            std::string::npos);
 }
 
 TEST(RunConfig, ErrorsNameFileKeyAndValue) {
