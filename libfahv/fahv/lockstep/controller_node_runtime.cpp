@@ -2,6 +2,7 @@
 
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/node_runtimes.hpp"
+#include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/lockstep/plant_state_input.hpp"
 #include "fahv/loop/controller_process.hpp"
 #include "fahv/transport/endpoint.hpp"
@@ -15,14 +16,15 @@ void run_controller_node(const NodeCommon& c) {
   loop::ControllerProcess controller(cfg, c.gains);
 
   transport::Participant participant(c.domain_id, std::string(tn::controller));
-  transport::Writer<fahv_msgs::msg::Control> writer(participant);
-  transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant);
+  // u_k to the plant on the lockstep lane; observers get it in batches.
+  transport::Writer<fahv_msgs::msg::Control> writer(participant, transport::Lane::lockstep);
+  ObservationWriter<fahv_msgs::msg::Control> observed(participant, cfg.loop.clock_every());
+  transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant, transport::Lane::lockstep);
   transport::Reader<fahv_msgs::msg::Reference> reference_reader(participant);
-  std::vector<std::string> readers = {std::string(tn::plant)};
-  readers.insert(readers.end(), c.extra_subscribers.begin(), c.extra_subscribers.end());
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::reference)},
                   cfg.loop.peer_timeout_s);
-  guard.wait_matched({{&writer, readers},
+  guard.wait_matched({{&writer, {std::string(tn::plant)}},
+                      {&observed.endpoint(), c.extra_subscribers},
                       {&state_reader, {std::string(tn::plant)}},
                       {&reference_reader, {std::string(tn::reference)}}},
                      cfg.loop.startup_timeout_s);
@@ -39,12 +41,15 @@ void run_controller_node(const NodeCommon& c) {
       if (r.step >= x.step) refs.emplace(r.step, r);
     }
     const auto it = refs.find(x.step);
-    writer.publish(to_message(controller.compute(x, it->second)));
+    const auto message = to_message(controller.compute(x, it->second));
+    writer.publish(message);
+    observed.add(message);
     refs.erase(refs.begin(), std::next(it));
     ++expected;
   }
   guard.disarm();
   writer.wait_for_acknowledgments(std::chrono::seconds(2));
+  observed.finish(std::chrono::seconds(2));
 }
 
 }  // namespace fahv::lockstep

@@ -5,6 +5,7 @@
 
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/node_runtimes.hpp"
+#include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/loop/plant_process.hpp"
 #include "fahv/loop/trace.hpp"
 #include "fahv/transport/endpoint.hpp"
@@ -21,9 +22,11 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   if (options.trace_file) trace.emplace(*options.trace_file);
 
   transport::Participant participant(c.domain_id, std::string(tn::plant));
-  transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant);
+  // x_k to the controller on the lockstep lane; observers get it in batches.
+  transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant, transport::Lane::lockstep);
+  ObservationWriter<fahv_msgs::msg::PlantState> state_observed(participant, cfg.loop.clock_every());
   transport::Writer<rosgraph_msgs::msg::Clock> clock_writer(participant);
-  transport::Reader<fahv_msgs::msg::Control> control_reader(participant);
+  transport::Reader<fahv_msgs::msg::Control> control_reader(participant, transport::Lane::lockstep);
   transport::Reader<fahv_msgs::msg::Reference> reference_reader(participant);
 
   // x_k goes to the controller; the reference node only needs /clock (it runs
@@ -34,7 +37,8 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   };
   PeerGuard guard(participant, {std::string(tn::reference), std::string(tn::controller)},
                   cfg.loop.peer_timeout_s);
-  guard.wait_matched({{&state_writer, with_extras({std::string(tn::controller)})},
+  guard.wait_matched({{&state_writer, {std::string(tn::controller)}},
+                      {&state_observed.endpoint(), c.extra_subscribers},
                       {&clock_writer, with_extras({std::string(tn::reference)})},
                       {&control_reader, {std::string(tn::controller)}},
                       {&reference_reader, {std::string(tn::reference)}}},
@@ -67,7 +71,9 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   // /clock every clock_every() steps and at the last step (finished or aborted).
   const std::uint64_t clock_every = cfg.loop.clock_every();
   auto publish = [&](const loop::StateSample& x) {
-    state_writer.publish(to_message(x));
+    const auto message = to_message(x);
+    state_writer.publish(message);
+    state_observed.add(message);
     if (x.step % clock_every == 0 || x.status != loop::PlantStatus::kRunning) {
       clock_writer.publish(clock_message(x.t));
     }
@@ -110,6 +116,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   // Let every reader acknowledge the last sample before the writers go away.
   state_writer.wait_for_acknowledgments(std::chrono::seconds(2));
+  state_observed.finish(std::chrono::seconds(2));
   clock_writer.wait_for_acknowledgments(std::chrono::seconds(2));
 
   loop::RunSummary s = acc.summary();

@@ -74,12 +74,13 @@ class WriterCore::Listener : public dds::DataWriterListener {
 };
 
 WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
-                       std::string_view type_name, QosProfile profile)
+                       std::string_view type_name, QosProfile profile, Lane lane)
     : EndpointCore(std::move(participant), std::string(topic_name), false),
-      listener_(std::make_unique<Listener>(matches_, *participant_, topic_name_)) {
+      listener_(std::make_unique<Listener>(matches_, *participant_, topic_name_)),
+      lane_(lane) {
   dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
   dds::StatusMask mask = dds::StatusMask::publication_matched() << dds::StatusMask::offered_incompatible_qos();
-  writer_ = participant_->publisher().create_datawriter(&topic, writer_qos(profile), listener_.get(), mask);
+  writer_ = participant_->publisher(lane_).create_datawriter(&topic, writer_qos(profile), listener_.get(), mask);
   if (writer_ == nullptr) {
     throw std::runtime_error("fahv::transport: " + who(*participant_) + " could not create a writer on " + topic_name_ +
                              " (type " + std::string(type_name) + ", QoS profile " + std::string(to_string(profile)) +
@@ -89,7 +90,7 @@ WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, std::string
 
 WriterCore::~WriterCore() {
   writer_->set_listener(nullptr);
-  participant_->publisher().delete_datawriter(writer_);
+  participant_->publisher(lane_).delete_datawriter(writer_);
 }
 
 void WriterCore::write(void* sample) {
@@ -144,13 +145,14 @@ class ReaderCore::Listener : public dds::DataReaderListener {
 
 ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
                        std::string_view type_name, QosProfile profile,
-                       std::function<void(dds::DataReader&)> on_data)
+                       std::function<void(dds::DataReader&)> on_data, Lane lane)
     : EndpointCore(std::move(participant), std::string(topic_name), true),
-      listener_(std::make_unique<Listener>(matches_, *participant_, topic_name_, std::move(on_data))) {
+      listener_(std::make_unique<Listener>(matches_, *participant_, topic_name_, std::move(on_data))),
+      lane_(lane) {
   dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
   dds::StatusMask mask = dds::StatusMask::data_available() << dds::StatusMask::subscription_matched()
                          << dds::StatusMask::requested_incompatible_qos() << dds::StatusMask::sample_lost();
-  reader_ = participant_->subscriber().create_datareader(&topic, reader_qos(profile), listener_.get(), mask);
+  reader_ = participant_->subscriber(lane_).create_datareader(&topic, reader_qos(profile), listener_.get(), mask);
   if (reader_ == nullptr) {
     throw std::runtime_error("fahv::transport: " + who(*participant_) + " could not create a reader on " + topic_name_ +
                              " (type " + std::string(type_name) + ", QoS profile " + std::string(to_string(profile)) +
@@ -160,7 +162,7 @@ ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string
 
 ReaderCore::~ReaderCore() {
   reader_->set_listener(nullptr);
-  participant_->subscriber().delete_datareader(reader_);
+  participant_->subscriber(lane_).delete_datareader(reader_);
 }
 
 }  // namespace detail

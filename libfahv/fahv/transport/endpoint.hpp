@@ -65,7 +65,7 @@ class EndpointCore {
 class WriterCore final : public EndpointCore {
  public:
   WriterCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name, std::string_view type_name,
-             QosProfile profile);
+             QosProfile profile, Lane lane = Lane::observable);
   ~WriterCore() override;
   // Throws std::runtime_error naming the topic on failure (e.g. timeout of a full KEEP_ALL history).
   void write(void* sample);
@@ -76,19 +76,22 @@ class WriterCore final : public EndpointCore {
   class Listener;
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  Lane lane_;
 };
 
 class ReaderCore final : public EndpointCore {
  public:
   // `on_data` runs on a Fast DDS thread with the reader that has data.
   ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name, std::string_view type_name,
-             QosProfile profile, std::function<void(eprosima::fastdds::dds::DataReader&)> on_data);
+             QosProfile profile, std::function<void(eprosima::fastdds::dds::DataReader&)> on_data,
+             Lane lane = Lane::observable);
   ~ReaderCore() override;
 
  private:
   class Listener;
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  Lane lane_;
 };
 
 }  // namespace detail
@@ -116,13 +119,13 @@ class Endpoint {
 template <class T, class PubSubType = typename MessageTraits<T>::PubSubType>
 class Writer final : public Endpoint {
  public:
-  // A writer on the fahvsim topic of T (MessageTraits<T>::topic).
-  explicit Writer(Participant& participant)
-      : Writer(participant, MessageTraits<T>::topic.dds_name, MessageTraits<T>::topic.qos) {}
+  // A writer on the fahvsim topic of T (MessageTraits<T>::topic), on `lane`.
+  explicit Writer(Participant& participant, Lane lane = Lane::observable)
+      : Writer(participant, MessageTraits<T>::topic.dds_name, MessageTraits<T>::topic.qos, lane) {}
   // A writer on any DDS topic name, with the given QoS profile.
-  Writer(Participant& participant, std::string_view dds_topic_name, QosProfile profile)
+  Writer(Participant& participant, std::string_view dds_topic_name, QosProfile profile, Lane lane = Lane::observable)
       : core_(std::make_unique<detail::WriterCore>(participant.core(), dds_topic_name, PubSubType().getName(),
-                                                   profile)) {}
+                                                   profile, lane)) {}
 
   // Publishes synchronously; throws std::runtime_error naming the topic on failure.
   void publish(const T& sample) { core_->write(const_cast<T*>(&sample)); }
@@ -142,15 +145,15 @@ class Reader final : public Endpoint {
  public:
   using Clock = std::chrono::steady_clock;
 
-  explicit Reader(Participant& participant)
-      : Reader(participant, MessageTraits<T>::topic.dds_name, MessageTraits<T>::topic.qos) {
+  explicit Reader(Participant& participant, Lane lane = Lane::observable)
+      : Reader(participant, MessageTraits<T>::topic.dds_name, MessageTraits<T>::topic.qos, lane) {
     expected_peers_ = {std::string(MessageTraits<T>::topic.publisher)};
   }
-  Reader(Participant& participant, std::string_view dds_topic_name, QosProfile profile)
+  Reader(Participant& participant, std::string_view dds_topic_name, QosProfile profile, Lane lane = Lane::observable)
       : queue_(std::make_unique<Queue>()) {
     Queue* q = queue_.get();
     core_ = std::make_unique<detail::ReaderCore>(participant.core(), dds_topic_name, PubSubType().getName(), profile,
-                                                 [q](eprosima::fastdds::dds::DataReader& r) { q->take_all(r); });
+                                                 [q](eprosima::fastdds::dds::DataReader& r) { q->take_all(r); }, lane);
   }
   ~Reader() override { core_.reset(); }  // stop the listener before the queue goes
   Reader(Reader&&) noexcept = default;

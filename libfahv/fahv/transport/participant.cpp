@@ -123,6 +123,16 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name, const Par
     if (subscriber_ == nullptr) {
       throw std::runtime_error("fahv::transport: could not create the DDS subscriber of " + where(name_, domain_id_) + ".");
     }
+    dds::PublisherQos lockstep_pub = dds::PUBLISHER_QOS_DEFAULT;
+    lockstep_pub.partition().push_back(std::string(kLockstepPartition).c_str());
+    dds::SubscriberQos lockstep_sub = dds::SUBSCRIBER_QOS_DEFAULT;
+    lockstep_sub.partition().push_back(std::string(kLockstepPartition).c_str());
+    lockstep_publisher_ = participant_->create_publisher(lockstep_pub, nullptr);
+    lockstep_subscriber_ = participant_->create_subscriber(lockstep_sub, nullptr);
+    if (lockstep_publisher_ == nullptr || lockstep_subscriber_ == nullptr) {
+      throw std::runtime_error("fahv::transport: could not create the lockstep-lane publisher or subscriber of " +
+                               where(name_, domain_id_) + ".");
+    }
   } catch (...) {
     participant_->set_listener(nullptr);
     participant_->delete_contained_entities();
@@ -138,6 +148,8 @@ ParticipantCore::~ParticipantCore() {
   topics_.clear();
   participant_->delete_publisher(publisher_);
   participant_->delete_subscriber(subscriber_);
+  participant_->delete_publisher(lockstep_publisher_);
+  participant_->delete_subscriber(lockstep_subscriber_);
   participant_->delete_contained_entities();  // anything left, e.g. after a failed delete
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }

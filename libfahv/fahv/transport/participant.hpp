@@ -58,8 +58,12 @@ class ParticipantCore {
   const std::string& name() const { return name_; }
   int domain_id() const { return domain_id_; }
   eprosima::fastdds::dds::DomainParticipant& participant() { return *participant_; }
-  eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
-  eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
+  eprosima::fastdds::dds::Publisher& publisher(Lane lane = Lane::observable) {
+    return lane == Lane::lockstep ? *lockstep_publisher_ : *publisher_;
+  }
+  eprosima::fastdds::dds::Subscriber& subscriber(Lane lane = Lane::observable) {
+    return lane == Lane::lockstep ? *lockstep_subscriber_ : *subscriber_;
+  }
 
   // The topic `dds_name` with type `type_name` (one of the registered types),
   // created on first use. Throws if the name is used with another type.
@@ -93,6 +97,8 @@ class ParticipantCore {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::Publisher* lockstep_publisher_ = nullptr;    // partition kLockstepPartition
+  eprosima::fastdds::dds::Subscriber* lockstep_subscriber_ = nullptr;  // partition kLockstepPartition
   std::mutex topics_mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*, std::less<>> topics_;
 };

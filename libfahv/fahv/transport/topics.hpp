@@ -15,6 +15,17 @@ enum class QosProfile {
   best_effort,  // other topics the recorder finds with a best-effort writer
 };
 
+// Which DDS partition an endpoint is in. The plant's state and the controller's
+// control go out twice: once to the lockstep peer on the private lockstep lane
+// (synchronous, one datagram per step, nothing else on it), and once on the
+// observable lane (the default partition, what the recorder and ROS 2 tools
+// see), in batches of one clock period, so observers cost the loop little.
+enum class Lane {
+  observable,  // default partition
+  lockstep,    // partition kLockstepPartition
+};
+inline constexpr std::string_view kLockstepPartition = "fahv_lockstep";
+
 struct TopicInfo {
   std::string_view dds_name;   // "rt/fahv/plant/state"
   std::string_view ros_name;   // "/fahv/plant/state"

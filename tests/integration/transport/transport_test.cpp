@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/transport/transport.hpp"
 
 extern char** environ;
@@ -214,6 +215,53 @@ TEST(TransportLockstep, KeepAllDeliversABurstInOrder) {
     ASSERT_TRUE(reader.wait_take(g, 2s)) << "sample " << k << " of " << n << " missing";
     EXPECT_EQ(g.step(), k);
   }
+}
+
+TEST(TransportLanes, LockstepLaneIsPrivateObservableLaneIsTheDefaultPartition) {
+  Participant pub(117, "lane_pub"), sub(117, "lane_sub");
+  Writer<PlantState> lockstep_writer(pub, Lane::lockstep);
+  Writer<PlantState> observable_writer(pub, Lane::observable);
+  Reader<PlantState> lockstep_reader(sub, Lane::lockstep);
+  Reader<PlantState> observable_reader(sub);  // what a ROS 2 subscriber is: default partition
+  ASSERT_TRUE(wait_for_peers("test", {lockstep_writer, observable_writer, lockstep_reader, observable_reader}, 10s));
+  std::this_thread::sleep_for(300ms);  // a wrong cross-lane match would show up by now
+  EXPECT_EQ(lockstep_writer.matched_count(), 1u);
+  EXPECT_EQ(observable_writer.matched_count(), 1u);
+  PlantState s;
+  s.step(7);
+  lockstep_writer.publish(s);
+  s.step(8);
+  observable_writer.publish(s);
+  PlantState g;
+  ASSERT_TRUE(lockstep_reader.wait_take(g, 2s));
+  EXPECT_EQ(g.step(), 7u);
+  ASSERT_TRUE(observable_reader.wait_take(g, 2s));
+  EXPECT_EQ(g.step(), 8u);
+  EXPECT_FALSE(lockstep_reader.try_take(g));
+  EXPECT_FALSE(observable_reader.try_take(g));
+}
+
+TEST(TransportLanes, ObservationWriterDeliversEverySampleInOrderInBatches) {
+  Participant pub(118, "obs_pub"), sub(118, "obs_sub");
+  fahv::lockstep::ObservationWriter<PlantState> observed(pub, 50);
+  PlantState s;
+  s.step(999);
+  observed.add(s);  // nobody matched yet: dropped, as on a volatile topic
+  Reader<PlantState> reader(sub);
+  ASSERT_TRUE(wait_for_peers("test", {observed.endpoint(), reader}, 10s));
+  constexpr std::uint64_t n = 123;  // two full batches and a partial one
+  for (std::uint64_t k = 0; k < n; ++k) {
+    s.step(k);
+    observed.add(s);
+  }
+  ASSERT_TRUE(observed.finish(5s));
+  for (std::uint64_t k = 0; k < n; ++k) {
+    PlantState g;
+    ASSERT_TRUE(reader.wait_take(g, 2s)) << "sample " << k << " of " << n << " missing";
+    EXPECT_EQ(g.step(), k);
+  }
+  PlantState extra;
+  EXPECT_FALSE(reader.try_take(extra));
 }
 
 TEST(TransportPeers, WaitForPeersNamesTheMissingPublisher) {
