@@ -13,7 +13,10 @@ set(FAHV_IDL_FILES
   rosgraph_msgs/msg/Clock.idl
   fahv_msgs/msg/PlantState.idl
   fahv_msgs/msg/Reference.idl
-  fahv_msgs/msg/Control.idl)
+  fahv_msgs/msg/Control.idl
+  fahv_msgs/msg/PlantStateBatch.idl
+  fahv_msgs/msg/ControlBatch.idl
+  fahv_msgs/msg/ReferenceBatch.idl)
 
 set(FAHV_IDL_GEN_DIR ${CMAKE_BINARY_DIR}/idl_gen)
 set(fahv_idl_flat_dir ${FAHV_IDL_GEN_DIR}/_fastddsgen)

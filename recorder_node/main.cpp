@@ -1,5 +1,8 @@
 // recorder_node: records every fahvsim topic (and any topic named with --topic)
-// to an MCAP file (ros2 profile), as the serialized CDR bytes received.
+// to an MCAP file (ros2 profile), as the serialized CDR bytes received. State,
+// reference and control are read from their batch feeds (topic::batches, 64
+// samples per message, so recording costs the loop little) and each sample is
+// written on the per-step channel, serialized as its per-step writer does.
 //
 //   recorder_node --domain N --out FILE.mcap [--topic DDS_OR_ROS_NAME[=TYPE]]...
 //                 [--compression zstd|lz4|none] [--grace S] [--flush-period S]
@@ -38,6 +41,7 @@
 #include "fahv/recording/compression.hpp"
 #include "fahv/recording/mcap_writer.hpp"
 #include "fahv/recording/msg_schema.hpp"
+#include "fahv/transport/batch_codec.hpp"
 #include "fahv/transport/participant.hpp"
 #include "fahv/transport/qos.hpp"
 #include "fahv/transport/raw_reader.hpp"
@@ -93,6 +97,7 @@ struct Stream {
   bool fahvsim = false;   // stamped fahvsim type (first field builtin_interfaces/Time)
   bool plant_state = false;
   bool clock = false;
+  std::string batch_type;  // non-empty: the reader gets batches of this DDS type
   std::uint16_t channel = 0;
   std::uint32_t sequence = 0;
   std::uint64_t count = 0;
@@ -148,8 +153,17 @@ class Recorder {
       }
     });
     streams_.reserve(16);  // readers hold their index, never a pointer
+    // State and control come from their batch feeds (same samples, one
+    // message per 64 steps: recording costs the loop a send per batch, not
+    // per step); each sample is recorded on the per-step channel.
+    auto batch_of = [](const tr::TopicInfo& t) -> std::optional<tr::TopicInfo> {
+      for (const tr::TopicInfo& b : tr::topic::batches) {
+        if (tr::topic::batched_topic(b).dds_name == t.dds_name) return b;
+      }
+      return std::nullopt;
+    };
     for (const tr::TopicInfo& t : tr::topic::all) {
-      add_stream(std::string(t.dds_name), std::string(t.dds_type), t.qos, true, std::string(t.ros_type));
+      add_stream(std::string(t.dds_name), std::string(t.dds_type), t.qos, true, std::string(t.ros_type), batch_of(t));
     }
   }
 
@@ -262,9 +276,12 @@ class Recorder {
     return id;
   }
 
+  // A channel for topic `dds`; its reader subscribes to `dds`, or to `batch`
+  // (whose samples are unpacked onto this channel).
   void add_stream(const std::string& dds, const std::string& type, tr::QosProfile profile, bool fahvsim,
-                  const std::string& ros_type) {
+                  const std::string& ros_type, std::optional<tr::TopicInfo> batch = std::nullopt) {
     Stream s;
+    if (batch) s.batch_type = std::string(batch->dds_type);
     s.dds_topic = dds;
     s.ros_topic = ros_name_of(dds);
     s.type_name = type;
@@ -278,7 +295,9 @@ class Recorder {
     streams_.push_back(std::move(s));
     SampleQueue* q = &queue_;
     streams_.back().reader = std::make_unique<tr::RawReader>(
-        participant_, tr::RawReaderOptions{dds, type, profile, true},
+        participant_,
+        batch ? tr::RawReaderOptions{std::string(batch->dds_name), std::string(batch->dds_type), batch->qos, true}
+              : tr::RawReaderOptions{dds, type, profile, true},
         [q, index](tr::RawSample&& sample) { q->push(Item{index, std::move(sample)}); });
   }
 
@@ -298,12 +317,19 @@ class Recorder {
 
   void write(Item& item) {
     Stream& s = streams_[item.stream];
-    const auto& d = item.sample.data;
+    if (s.batch_type.empty()) {
+      write_one(s, item.sample.data, item.sample.reception_ns);
+      return;
+    }
+    for (const auto& one : tr::split_batch(s.batch_type, item.sample.data)) write_one(s, one, item.sample.reception_ns);
+  }
+
+  void write_one(Stream& s, const std::vector<std::byte>& d, std::int64_t reception_ns) {
     std::optional<std::uint64_t> t;
     if (s.fahvsim) t = stamp_ns(d);
     if (t && s.clock) last_clock_ns_ = *t;
     if (!t && last_clock_ns_) t = last_clock_ns_;
-    const std::uint64_t time = t.value_or(static_cast<std::uint64_t>(std::max<std::int64_t>(0, item.sample.reception_ns)));
+    const std::uint64_t time = t.value_or(static_cast<std::uint64_t>(std::max<std::int64_t>(0, reception_ns)));
     writer_.write(s.channel, ++s.sequence, time, time, d);
     ++s.count;
     if (s.plant_state && d.size() > 4 + kPlantStatusOffset && static_cast<unsigned>(d[4 + kPlantStatusOffset]) != 0) {

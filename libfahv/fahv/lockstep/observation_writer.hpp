@@ -1,13 +1,20 @@
-// The observable copy of a lockstep topic (transport::Lane): every sample the
-// node sends its lockstep peer is also published here, on the default
-// partition the recorder and ROS 2 tools read, but in batches: add() only
-// buffers, flush() hands the batch to an asynchronous writer that packs it into
-// a few datagrams. Observers then cost the loop a wake-up per batch instead of
-// one per step, and they still get every sample, in order.
+// What observers of a lockstep topic get (transport::Lane). Every sample the
+// node sends its lockstep peer also goes to
+//   ObservationWriter: the per-step topic on the default partition (ROS 2
+//     tools): add() buffers, a flush hands the batch to an asynchronous writer
+//     that packs it into a few datagrams;
+//   BatchWriter: the batch topic (fahv_msgs/msg/*Batch, 64 samples per
+//     message) that the recorder reads and unpacks: one write per 64 steps.
+// Either costs nothing while nobody is matched, and observers get every sample
+// from their match on, in order.
 #pragma once
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "fahv/transport/endpoint.hpp"
@@ -57,6 +64,48 @@ class ObservationWriter {
   transport::Writer<T> writer_;
   std::size_t batch_;
   std::vector<T> buffer_;
+};
+
+template <class Batch>
+class BatchWriter {
+ public:
+  using Sample = typename transport::MessageTraits<Batch>::Sample;
+
+  explicit BatchWriter(transport::Participant& participant) : writer_(participant) {}
+  BatchWriter(const BatchWriter&) = delete;
+  BatchWriter& operator=(const BatchWriter&) = delete;
+  ~BatchWriter() {
+    try {
+      flush();
+    } catch (...) {  // the run is failing already; its own error is reported
+    }
+  }
+
+  const transport::Endpoint& endpoint() const { return writer_; }
+  static constexpr std::size_t capacity() {
+    return std::tuple_size_v<std::remove_cvref_t<decltype(std::declval<Batch>().samples())>>;
+  }
+
+  void add(const Sample& sample) {
+    if (writer_.matched_count() == 0) return;
+    batch_.samples()[count_] = sample;
+    if (++count_ == capacity()) flush();
+  }
+  void flush() {
+    if (count_ == 0) return;
+    batch_.count(static_cast<std::uint32_t>(count_));
+    writer_.publish(batch_);
+    count_ = 0;
+  }
+  bool finish(std::chrono::milliseconds timeout) {
+    flush();
+    return writer_.wait_for_acknowledgments(timeout);
+  }
+
+ private:
+  transport::Writer<Batch> writer_;
+  Batch batch_;
+  std::size_t count_ = 0;
 };
 
 }  // namespace fahv::lockstep

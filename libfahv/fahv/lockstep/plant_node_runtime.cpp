@@ -22,9 +22,11 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   if (options.trace_file) trace.emplace(*options.trace_file);
 
   transport::Participant participant(c.domain_id, std::string(tn::plant));
-  // x_k to the controller on the lockstep lane; observers get it in batches.
+  // x_k to the controller on the lockstep lane; observers (ROS 2 tools) and the
+  // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant, transport::Lane::lockstep);
   ObservationWriter<fahv_msgs::msg::PlantState> state_observed(participant, cfg.loop.clock_every());
+  BatchWriter<fahv_msgs::msg::PlantStateBatch> state_recorded(participant);
   transport::Writer<rosgraph_msgs::msg::Clock> clock_writer(participant);
   transport::Reader<fahv_msgs::msg::Control> control_reader(participant, transport::Lane::lockstep);
   transport::Reader<fahv_msgs::msg::Reference> reference_reader(participant);
@@ -38,7 +40,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   PeerGuard guard(participant, {std::string(tn::reference), std::string(tn::controller)},
                   cfg.loop.peer_timeout_s);
   guard.wait_matched({{&state_writer, {std::string(tn::controller)}},
-                      {&state_observed.endpoint(), c.extra_subscribers},
+                      {&state_recorded.endpoint(), c.extra_subscribers},
                       {&clock_writer, with_extras({std::string(tn::reference)})},
                       {&control_reader, {std::string(tn::controller)}},
                       {&reference_reader, {std::string(tn::reference)}}},
@@ -74,6 +76,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
     const auto message = to_message(x);
     state_writer.publish(message);
     state_observed.add(message);
+    state_recorded.add(message);
     if (x.step % clock_every == 0 || x.status != loop::PlantStatus::kRunning) {
       clock_writer.publish(clock_message(x.t));
     }
@@ -117,6 +120,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   // Let every reader acknowledge the last sample before the writers go away.
   state_writer.wait_for_acknowledgments(std::chrono::seconds(2));
   state_observed.finish(std::chrono::seconds(2));
+  state_recorded.finish(std::chrono::seconds(2));
   clock_writer.wait_for_acknowledgments(std::chrono::seconds(2));
 
   loop::RunSummary s = acc.summary();

@@ -3,6 +3,7 @@
 
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/node_runtimes.hpp"
+#include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/transport/endpoint.hpp"
 
 namespace fahv::lockstep {
@@ -19,12 +20,13 @@ void run_reference_node(const NodeCommon& c) {
 
   transport::Participant participant(c.domain_id, std::string(tn::reference));
   transport::Writer<fahv_msgs::msg::Reference> writer(participant);
+  BatchWriter<fahv_msgs::msg::ReferenceBatch> recorded(participant);  // the recorder's feed
   transport::Reader<rosgraph_msgs::msg::Clock> clock_reader(participant);
-  std::vector<std::string> readers = {std::string(tn::plant), std::string(tn::controller)};
-  readers.insert(readers.end(), c.extra_subscribers.begin(), c.extra_subscribers.end());
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::controller)},
                   cfg.loop.peer_timeout_s);
-  guard.wait_matched({{&writer, readers}, {&clock_reader, {std::string(tn::plant)}}},
+  guard.wait_matched({{&writer, {std::string(tn::plant), std::string(tn::controller)}},
+                      {&recorded.endpoint(), c.extra_subscribers},
+                      {&clock_reader, {std::string(tn::plant)}}},
                      cfg.loop.startup_timeout_s);
 
   // The reference is open loop (it depends on t only), so it can run ahead of
@@ -32,11 +34,16 @@ void run_reference_node(const NodeCommon& c) {
   // (W = two clock periods). The controller still answers u_k only with r_k,
   // so simulated time cannot pass a step this node has not done.
   std::uint64_t published = 0;
-  writer.publish(to_message(generator.sample()));
+  auto publish = [&] {
+    const auto message = to_message(generator.sample());
+    writer.publish(message);
+    recorded.add(message);
+  };
+  publish();
   auto publish_up_to = [&](std::uint64_t step) {
     for (step = std::min(step, last_step); published < step; ++published) {
       generator.advance();
-      writer.publish(to_message(generator.sample()));
+      publish();
     }
   };
   publish_up_to(lookahead);
@@ -54,6 +61,7 @@ void run_reference_node(const NodeCommon& c) {
   }
   guard.disarm();
   writer.wait_for_acknowledgments(std::chrono::seconds(2));
+  recorded.finish(std::chrono::seconds(2));
 }
 
 }  // namespace fahv::lockstep

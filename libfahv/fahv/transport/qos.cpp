@@ -22,6 +22,8 @@ Settings settings(QosProfile profile) {
       return {true, true, 1, kLockstepMaxSamples, false};
     case QosProfile::lookahead:
       return {true, true, 1, kLockstepMaxSamples, true};
+    case QosProfile::batch:
+      return {true, true, 1, kBatchMaxSamples, true};
     case QosProfile::best_effort:
       return {false, false, 1, 1, false};
   }
@@ -64,6 +66,7 @@ std::string_view to_string(QosProfile profile) {
   switch (profile) {
     case QosProfile::lockstep: return "lockstep";
     case QosProfile::lookahead: return "lookahead";
+    case QosProfile::batch: return "batch";
     case QosProfile::best_effort: return "best_effort";
   }
   return "unknown";

@@ -23,6 +23,8 @@
 //   as lockstep, but asynchronous publish mode: the reference node publishes a
 //   window of samples ahead of the plant in bursts, and Fast DDS's sender
 //   thread packs a burst into few datagrams (one reader wake-up per burst).
+// batch (the recorder's feeds /fahv/_batch/...: 64 samples per message)
+//   as lookahead, with kBatchMaxSamples slots.
 // best_effort (topics the recorder records from a best-effort writer)
 //   best effort, volatile, keep last 1.
 // all
@@ -45,6 +47,10 @@
 namespace fahv::transport {
 
 inline constexpr std::int32_t kLockstepMaxSamples = 8192;
+// Batch messages hold 64 steps (~8.7 KB each): 256 of them are 16384 steps,
+// more back-pressure horizon than kLockstepMaxSamples, in about 2.2 MB of
+// preallocated memory per endpoint (8192 batch slots would be 71 MB).
+inline constexpr std::int32_t kBatchMaxSamples = 256;
 inline constexpr std::chrono::seconds kLockstepMaxBlocking{5};
 
 eprosima::fastdds::dds::TopicQos topic_qos(QosProfile profile);
@@ -60,7 +66,7 @@ std::string describe_qos(QosProfile profile);
 // 9223372036 / nsec 854775807).
 std::string offered_qos_profiles_yaml(QosProfile profile);
 
-// Short name: "lockstep" / "lookahead" / "best_effort".
+// Short name: "lockstep" / "lookahead" / "batch" / "best_effort".
 std::string_view to_string(QosProfile profile);
 
 }  // namespace fahv::transport

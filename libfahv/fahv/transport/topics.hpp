@@ -12,6 +12,7 @@ namespace fahv::transport {
 enum class QosProfile {
   lockstep,     // state, control, clock: reliable, lossless, synchronous
   lookahead,    // reference: as lockstep, asynchronous (bursts share datagrams)
+  batch,        // recorder feeds (64 samples per message): as lookahead, fewer slots
   best_effort,  // other topics the recorder finds with a best-effort writer
 };
 
@@ -57,11 +58,33 @@ inline constexpr TopicInfo clock{
     "rosgraph_msgs::msg::dds_::Clock_", node::plant, QosProfile::lockstep};
 
 inline constexpr std::array<TopicInfo, 4> all{plant_state, reference, control, clock};
+
+// Batch feeds for the recorder: the samples of state, reference, control, 64 per
+// message ("_batch" is a hidden name token for ros2 topic list).
+inline constexpr TopicInfo plant_state_batch{
+    "rt/fahv/_batch/plant/state", "/fahv/_batch/plant/state", "fahv_msgs/msg/PlantStateBatch",
+    "fahv_msgs::msg::dds_::PlantStateBatch_", node::plant, QosProfile::batch};
+inline constexpr TopicInfo control_batch{
+    "rt/fahv/_batch/control", "/fahv/_batch/control", "fahv_msgs/msg/ControlBatch",
+    "fahv_msgs::msg::dds_::ControlBatch_", node::controller, QosProfile::batch};
+inline constexpr TopicInfo reference_batch{
+    "rt/fahv/_batch/reference", "/fahv/_batch/reference", "fahv_msgs/msg/ReferenceBatch",
+    "fahv_msgs::msg::dds_::ReferenceBatch_", node::reference, QosProfile::batch};
+inline constexpr std::array<TopicInfo, 3> batches{plant_state_batch, reference_batch, control_batch};
+/// The per-step topic whose samples a batch topic carries.
+constexpr TopicInfo batched_topic(const TopicInfo& batch) {
+  if (batch.dds_name == plant_state_batch.dds_name) return plant_state;
+  if (batch.dds_name == reference_batch.dds_name) return reference;
+  return control;
+}
 }  // namespace topic
 
 // Looks a topic up by its DDS or its ROS name.
 constexpr std::optional<TopicInfo> find_topic(std::string_view name) {
   for (const TopicInfo& t : topic::all) {
+    if (t.dds_name == name || t.ros_name == name) return t;
+  }
+  for (const TopicInfo& t : topic::batches) {
     if (t.dds_name == name || t.ros_name == name) return t;
   }
   return std::nullopt;

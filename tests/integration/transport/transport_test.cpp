@@ -264,6 +264,28 @@ TEST(TransportLanes, ObservationWriterDeliversEverySampleInOrderInBatches) {
   EXPECT_FALSE(reader.try_take(extra));
 }
 
+TEST(TransportLanes, BatchWriterSendsFullBatchesThenTheRest) {
+  Participant pub(119, "batch_pub"), sub(119, "batch_sub");
+  fahv::lockstep::BatchWriter<fahv_msgs::msg::ControlBatch> recorded(pub);
+  Reader<fahv_msgs::msg::ControlBatch> reader(sub);
+  ASSERT_TRUE(wait_for_peers("test", {recorded.endpoint(), reader}, 10s));
+  constexpr std::uint64_t n = 130;  // 64 + 64 + 2
+  Control c;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    c.step(k);
+    recorded.add(c);
+  }
+  ASSERT_TRUE(recorded.finish(5s));
+  std::uint64_t next = 0;
+  for (std::uint32_t expected_count : {64u, 64u, 2u}) {
+    fahv_msgs::msg::ControlBatch b;
+    ASSERT_TRUE(reader.wait_take(b, 2s)) << "batch starting at step " << next << " missing";
+    ASSERT_EQ(b.count(), expected_count);
+    for (std::uint32_t i = 0; i < b.count(); ++i) EXPECT_EQ(b.samples()[i].step(), next++);
+  }
+  EXPECT_EQ(next, n);
+}
+
 TEST(TransportPeers, WaitForPeersNamesTheMissingPublisher) {
   Participant p(115, "controller_node");
   Reader<Reference> reader(p);

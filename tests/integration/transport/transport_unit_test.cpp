@@ -3,7 +3,12 @@
 
 #include <cmath>
 #include <csignal>
+#include <cstddef>
+#include <vector>
 
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "fahv/transport/batch_codec.hpp"
 #include "fahv/transport/transport.hpp"
 
 using namespace fahv::transport;
@@ -21,6 +26,71 @@ TEST(TransportTopics, NamesFollowRos2Conventions) {
   EXPECT_FALSE(find_topic("/nope").has_value());
   EXPECT_EQ(topic::clock.publisher, node::plant);
   EXPECT_EQ(topic::control.publisher, node::controller);
+}
+
+TEST(TransportTopics, BatchFeedsAreHiddenAndCarryTheirPerStepTopic) {
+  for (const TopicInfo& b : topic::batches) {
+    EXPECT_EQ(b.dds_name, "rt" + std::string(b.ros_name));
+    EXPECT_NE(b.ros_name.find("/_batch/"), std::string_view::npos) << b.ros_name;
+    const TopicInfo per_step = topic::batched_topic(b);
+    EXPECT_EQ(b.publisher, per_step.publisher);
+    EXPECT_EQ(std::string(b.ros_type), std::string(per_step.ros_type) + "Batch");
+    EXPECT_EQ(b.qos, QosProfile::batch);
+    EXPECT_EQ(find_topic(b.ros_name)->dds_name, b.dds_name);
+  }
+  EXPECT_EQ(fahv_msgs::msg::PlantStateBatchPubSubType().getName(), topic::plant_state_batch.dds_type);
+  EXPECT_EQ(fahv_msgs::msg::ReferenceBatchPubSubType().getName(), topic::reference_batch.dds_type);
+  EXPECT_EQ(fahv_msgs::msg::ControlBatchPubSubType().getName(), topic::control_batch.dds_type);
+}
+
+TEST(TransportBatches, SplitGivesEachSampleAsItsOwnWriterSerializesIt) {
+  fahv_msgs::msg::PlantStateBatch batch;
+  batch.count(3);
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    auto& s = batch.samples()[i];
+    s.step(100 + i);
+    s.t(0.001 * (100 + i));
+    s.stamp(to_time(s.t()));
+    s.x()[0] = 85000.0 + i;
+    s.status(i == 2 ? 1 : 0);
+  }
+  fahv_msgs::msg::PlantStateBatchPubSubType batch_type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(batch_type.m_typeSize);
+  ASSERT_TRUE(batch_type.serialize(&batch, &payload));
+  const auto* b = reinterpret_cast<const std::byte*>(payload.data);
+  const std::vector<std::byte> cdr(b, b + payload.length);
+
+  const auto parts = split_batch(topic::plant_state_batch.dds_type, cdr);
+  ASSERT_EQ(parts.size(), 3u);
+  fahv_msgs::msg::PlantStatePubSubType sample_type;
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    eprosima::fastrtps::rtps::SerializedPayload_t one(sample_type.m_typeSize);
+    ASSERT_TRUE(sample_type.serialize(&batch.samples()[i], &one));
+    const auto* o = reinterpret_cast<const std::byte*>(one.data);
+    EXPECT_EQ(parts[i], std::vector<std::byte>(o, o + one.length)) << "sample " << i;
+  }
+}
+
+TEST(TransportBatches, MalformedBatchesAreClearErrors) {
+  EXPECT_THROW(split_batch("fahv_msgs::msg::dds_::PlantState_", {}), std::runtime_error);
+  try {
+    split_batch(topic::control_batch.dds_type, std::vector<std::byte>(3));
+    FAIL() << "a 3-byte ControlBatch was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("fahv_msgs::msg::dds_::ControlBatch_"), std::string::npos) << e.what();
+  }
+  fahv_msgs::msg::ControlBatch batch;
+  batch.count(65);
+  fahv_msgs::msg::ControlBatchPubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
+  ASSERT_TRUE(type.serialize(&batch, &payload));
+  const auto* b = reinterpret_cast<const std::byte*>(payload.data);
+  try {
+    split_batch(topic::control_batch.dds_type, std::vector<std::byte>(b, b + payload.length));
+    FAIL() << "count 65 was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("count 65; expected at most 64"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TransportTopics, RegisteredTypeNamesMatchTopics) {
