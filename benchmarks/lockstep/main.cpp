@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     const auto g = fahv::synthesis::read_gains(gains);
     const int steps = static_cast<int>(rc.loop.num_steps());
 
-    std::vector<double> raw, dist, inproc;
+    std::vector<double> raw, dist, inproc, ratio;
     for (int i = 0; i < repeat; ++i) {
       fahv::bench::RoundtripOptions ro;
       ro.domain = domain + 1;
@@ -54,8 +54,10 @@ int main(int argc, char** argv) {
       dist.push_back(fahv::bench::fly(
           {.dir = dir, .gains = gains, .config = config, .domain = domain, .horizon_s = horizon}, i));
       inproc.push_back(fahv::loop::run_inprocess(rc, nominal, g).steps_per_second);
-      std::printf("run %d: raw round trip %8.0f /s   distributed %8.0f steps/s   in-process %8.0f steps/s\n",
-                  i + 1, raw.back(), dist.back(), inproc.back());
+      ratio.push_back(dist.back() / raw.back());
+      std::printf("run %d: raw round trip %8.0f /s   distributed %8.0f steps/s (%5.1f %% of raw)   in-process %8.0f "
+                  "steps/s\n",
+                  i + 1, raw.back(), dist.back(), 100.0 * ratio.back(), inproc.back());
     }
     using fahv::bench::median;
     const double r = median(raw), d = median(dist), p = median(inproc);
@@ -65,8 +67,12 @@ int main(int argc, char** argv) {
     std::printf("  raw Fast DDS round trip (PlantState ping, Control pong): %9.0f /s\n", r);
     std::printf("  distributed lockstep loop (3 processes):                %9.0f steps/s\n", d);
     std::printf("  in-process runner (same library code, no DDS):          %9.0f steps/s\n", p);
-    std::printf("  distributed / raw round trip:                           %9.1f %%  (target >= 70 %%)\n",
-                100.0 * d / r);
+    // The machine's speed drifts between runs (shared host), so each run's
+    // distributed figure is compared with the raw round trip measured just
+    // before it; the ratio of the two medians is shown as well.
+    std::printf("  distributed / raw, median of the per-run ratios:        %9.1f %%  (target >= 70 %%)\n",
+                100.0 * median(ratio));
+    std::printf("  median distributed / median raw:                        %9.1f %%\n", 100.0 * d / r);
     std::filesystem::remove_all(dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_lockstep: %s\n", e.what());

@@ -3,10 +3,11 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstdio>
+
+#include "fahv/sim/eigen_dense_solver.hpp"
 
 namespace fahv::sim {
 
@@ -92,7 +93,7 @@ PlantIntegrator::PlantIntegrator(const model::VehicleParams& params,
   s.y = N_VNew_Serial(kNumStates, s.ctx);
   s.atol = N_VNew_Serial(kNumStates, s.ctx);
   s.J = SUNDenseMatrix(kNumStates, kNumStates, s.ctx);
-  s.LS = SUNLinSol_Dense(s.y, s.J, s.ctx);
+  s.LS = make_eigen_dense_solver(s.ctx);  // same LU method as SUNLinSol_Dense, fixed-size
   s.cvode = CVodeCreate(CV_BDF, s.ctx);
   if (!s.y || !s.atol || !s.J || !s.LS || !s.cvode) {
     throw IntegrationError("CVODE: could not allocate the solver");
