@@ -70,7 +70,7 @@ struct Item {
 // Listener threads push without waking the writer thread: it drains the queue
 // every kDrainPeriod (one wake-up per period instead of one per sample keeps
 // the recorder's CPU share small next to the lockstep nodes).
-constexpr auto kDrainPeriod = std::chrono::milliseconds(20);
+constexpr auto kDrainPeriod = std::chrono::milliseconds(50);
 
 class SampleQueue {
  public:

@@ -74,10 +74,16 @@ int main(int argc, char** argv) {
       }
     }
     const double m0 = median(without), m1 = median(with);
+    // Each round's pair ran back to back, so its ratio is the least affected by
+    // the machine's speed drifting between rounds.
+    std::vector<double> paired;
+    for (std::size_t r = 0; r < with.size(); ++r) paired.push_back(with[r] / without[r]);
+    const double mp = median(paired);
     std::printf("median steps/s without recorder %10.1f\n", m0);
     std::printf("median steps/s with recorder    %10.1f\n", m1);
-    std::printf("ratio with/without               %10.3f  (overhead %.1f %%, target <= 10 %%)\n", m1 / m0,
-                100.0 * (1.0 - m1 / m0));
+    std::printf("ratio of the medians             %10.3f  (overhead %.1f %%)\n", m1 / m0, 100.0 * (1.0 - m1 / m0));
+    std::printf("median of the per-round ratios   %10.3f  (overhead %.1f %%, target <= 10 %%)\n", mp,
+                100.0 * (1.0 - mp));
     if (keep.empty()) fs::remove_all(dir);
     return 0;
   } catch (const std::exception& e) {

@@ -100,7 +100,10 @@ dds::DataWriterQos writer_qos(QosProfile profile) {
   // Heartbeats every 20 ms: a sample a reader missed is repaired well within the
   // 2 s peer timeout, and acknowledgements free history slots quickly (the
   // Fast DDS default is 3 s).
-  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 20000000);
+  // Batch writers: 100 ms (a batch slot holds 64 steps, so acknowledgements
+  // can come five times slower; fewer heartbeats wake the recorder less).
+  q.reliable_writer_qos().times.heartbeatPeriod =
+      eprosima::fastrtps::Duration_t(0, profile == QosProfile::batch ? 100000000 : 20000000);
   return q;
 }
 
@@ -128,7 +131,7 @@ std::string describe_qos(QosProfile profile) {
     << "lifespan: infinite\n"
     << "liveliness: automatic, lease infinite (peer loss: participant lease 1 s)\n"
     << "data-sharing: off (the reliability protocol repairs start-up races; UDPv4 transport)\n"
-    << "heartbeat period: 20 ms (writers)\n"
+    << "heartbeat period: " << (profile == QosProfile::batch ? "100" : "20") << " ms (writers)\n"
     << "memory policy: preallocated\n"
     << "publish mode: " << (s.asynchronous ? "asynchronous (bursts packed into few datagrams)" : "synchronous")
     << "\n";
