@@ -21,6 +21,10 @@
 
 namespace fahv::lockstep {
 
+/// How long a writer that goes away with samples still buffered (a run that
+/// stops early: signal, lost peer) waits for observers to acknowledge them.
+inline constexpr std::chrono::milliseconds kLastFlushTimeout{500};
+
 template <class T>
 class ObservationWriter {
  public:
@@ -36,7 +40,7 @@ class ObservationWriter {
   /// Whatever is still buffered goes out (an error path included), best effort.
   ~ObservationWriter() {
     try {
-      flush();
+      finish(kLastFlushTimeout);  // an asynchronous writer still has to send it
     } catch (...) {  // the run is failing already; its own error is reported
     }
   }
@@ -76,7 +80,7 @@ class BatchWriter {
   BatchWriter& operator=(const BatchWriter&) = delete;
   ~BatchWriter() {
     try {
-      flush();
+      finish(kLastFlushTimeout);  // an asynchronous writer still has to send it
     } catch (...) {  // the run is failing already; its own error is reported
     }
   }
