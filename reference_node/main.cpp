@@ -1,5 +1,5 @@
 // reference_node: command prefilter and reference model (Eq. 4) from the gains
-// file; publishes /fahv/reference one step ahead of the plant.
+// file; publishes /fahv/reference ahead of the plant, paced by /clock ticks.
 #include "fahv/lockstep/node_cli.hpp"
 
 int main(int argc, char** argv) {

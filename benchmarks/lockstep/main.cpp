@@ -1,6 +1,6 @@
 // bench_lockstep: how fast the lockstep loop runs, against what the middleware
 // allows. One lockstep step is a plant -> controller -> plant round trip (the
-// reference node runs one step ahead, off the critical path), so the raw
+// reference node runs ahead on /clock ticks, off the critical path), so the raw
 // round trip of the same message sizes is its ceiling.
 //
 //   bench_lockstep [--horizon S] [--repeat N] [--domain D]
