@@ -1,6 +1,6 @@
 // recorder_node: records every fahvsim topic (and any topic named with --topic)
 // to an MCAP file (ros2 profile), as the serialized CDR bytes received. State,
-// reference and control are read from their batch feeds (topic::batches, 64
+// reference and control are read from their batch feeds (topic::batch_feeds, 64
 // samples per message, so recording costs the loop little) and each sample is
 // written on the per-step channel, serialized as its per-step writer does.
 //
@@ -153,17 +153,12 @@ class Recorder {
       }
     });
     streams_.reserve(16);  // readers hold their index, never a pointer
-    // State and control come from their batch feeds (same samples, one
-    // message per 64 steps: recording costs the loop a send per batch, not
-    // per step); each sample is recorded on the per-step channel.
-    auto batch_of = [](const tr::TopicInfo& t) -> std::optional<tr::TopicInfo> {
-      for (const tr::TopicInfo& b : tr::topic::batches) {
-        if (tr::topic::batched_topic(b).dds_name == t.dds_name) return b;
-      }
-      return std::nullopt;
-    };
+    // State, reference and control come from their batch feeds (same
+    // samples, one message per 64 steps: recording costs the loop a send per
+    // batch, not per step); each sample is recorded on the per-step channel.
     for (const tr::TopicInfo& t : tr::topic::all) {
-      add_stream(std::string(t.dds_name), std::string(t.dds_type), t.qos, true, std::string(t.ros_type), batch_of(t));
+      add_stream(std::string(t.dds_name), std::string(t.dds_type), t.qos, true, std::string(t.ros_type),
+                 tr::topic::batch_feed_of(t));
     }
   }
 

@@ -19,14 +19,14 @@ void run_controller_node(const NodeCommon& c) {
   // u_k to the plant on the lockstep lane; observers (ROS 2 tools) and the
   // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::Control> writer(participant, transport::Lane::lockstep);
-  ObservationWriter<fahv_msgs::msg::Control> observed(participant, cfg.loop.clock_every());
-  BatchWriter<fahv_msgs::msg::ControlBatch> recorded(participant);
+  ObserverFeeds<fahv_msgs::msg::ControlBatch> observers(
+      participant, ObserverFeeds<fahv_msgs::msg::ControlBatch>::PerStepCopy::yes);
   transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant, transport::Lane::lockstep);
   transport::Reader<fahv_msgs::msg::Reference> reference_reader(participant);
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::reference)},
                   cfg.loop.peer_timeout_s);
   guard.wait_matched({{&writer, {std::string(tn::plant)}},
-                      {&recorded.endpoint(), c.extra_subscribers},
+                      {&observers.batch_endpoint(), c.extra_subscribers},
                       {&state_reader, {std::string(tn::plant)}},
                       {&reference_reader, {std::string(tn::reference)}}},
                      cfg.loop.startup_timeout_s);
@@ -45,15 +45,13 @@ void run_controller_node(const NodeCommon& c) {
     const auto it = refs.find(x.step);
     const auto message = to_message(controller.compute(x, it->second));
     writer.publish(message);
-    observed.add(message);
-    recorded.add(message);
+    observers.add(message);
     refs.erase(refs.begin(), std::next(it));
     ++expected;
   }
   guard.disarm();
   writer.wait_for_acknowledgments(std::chrono::seconds(2));
-  observed.finish(std::chrono::seconds(2));
-  recorded.finish(std::chrono::seconds(2));
+  observers.finish(std::chrono::seconds(2));
 }
 
 }  // namespace fahv::lockstep

@@ -8,8 +8,8 @@
 //                    clock periods), in bursts; it never reads x and stays off
 //                    the plant-controller critical path
 //   controller_node  on x_k and r_k (same step) publishes u_k for exactly step k
-// x_k and u_k travel on the lockstep lane (transport::Lane), and the same
-// samples in batches on the observable lane for the recorder and ROS 2 tools
+// x_k and u_k travel on the lockstep lane (transport::Lane); the same samples,
+// and the references, go in batches to the recorder and ROS 2 tools
 // (observation_writer.hpp).
 // The plant's last sample has status "finished" (or "aborted"); every node then
 // ends. Each function returns normally at the end of the run and throws

@@ -25,8 +25,8 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   // x_k to the controller on the lockstep lane; observers (ROS 2 tools) and the
   // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant, transport::Lane::lockstep);
-  ObservationWriter<fahv_msgs::msg::PlantState> state_observed(participant, cfg.loop.clock_every());
-  BatchWriter<fahv_msgs::msg::PlantStateBatch> state_recorded(participant);
+  ObserverFeeds<fahv_msgs::msg::PlantStateBatch> state_observers(
+      participant, ObserverFeeds<fahv_msgs::msg::PlantStateBatch>::PerStepCopy::yes);
   transport::Writer<rosgraph_msgs::msg::Clock> clock_writer(participant);
   transport::Reader<fahv_msgs::msg::Control> control_reader(participant, transport::Lane::lockstep);
   transport::Reader<fahv_msgs::msg::Reference> reference_reader(participant);
@@ -40,7 +40,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   PeerGuard guard(participant, {std::string(tn::reference), std::string(tn::controller)},
                   cfg.loop.peer_timeout_s);
   guard.wait_matched({{&state_writer, {std::string(tn::controller)}},
-                      {&state_recorded.endpoint(), c.extra_subscribers},
+                      {&state_observers.batch_endpoint(), c.extra_subscribers},
                       {&clock_writer, with_extras({std::string(tn::reference)})},
                       {&control_reader, {std::string(tn::controller)}},
                       {&reference_reader, {std::string(tn::reference)}}},
@@ -75,8 +75,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   auto publish = [&](const loop::StateSample& x) {
     const auto message = to_message(x);
     state_writer.publish(message);
-    state_observed.add(message);
-    state_recorded.add(message);
+    state_observers.add(message);
     if (x.step % clock_every == 0 || x.status != loop::PlantStatus::kRunning) {
       clock_writer.publish(clock_message(x.t));
     }
@@ -119,8 +118,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   // Let every reader acknowledge the last sample before the writers go away.
   state_writer.wait_for_acknowledgments(std::chrono::seconds(2));
-  state_observed.finish(std::chrono::seconds(2));
-  state_recorded.finish(std::chrono::seconds(2));
+  state_observers.finish(std::chrono::seconds(2));
   clock_writer.wait_for_acknowledgments(std::chrono::seconds(2));
 
   loop::RunSummary s = acc.summary();

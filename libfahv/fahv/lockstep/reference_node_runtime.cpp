@@ -20,12 +20,14 @@ void run_reference_node(const NodeCommon& c) {
 
   transport::Participant participant(c.domain_id, std::string(tn::reference));
   transport::Writer<fahv_msgs::msg::Reference> writer(participant);
-  BatchWriter<fahv_msgs::msg::ReferenceBatch> recorded(participant);  // the recorder's feed
+  // The writer above is already on the default partition: the batch feed only.
+  ObserverFeeds<fahv_msgs::msg::ReferenceBatch> observers(
+      participant, ObserverFeeds<fahv_msgs::msg::ReferenceBatch>::PerStepCopy::no);
   transport::Reader<rosgraph_msgs::msg::Clock> clock_reader(participant);
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::controller)},
                   cfg.loop.peer_timeout_s);
   guard.wait_matched({{&writer, {std::string(tn::plant), std::string(tn::controller)}},
-                      {&recorded.endpoint(), c.extra_subscribers},
+                      {&observers.batch_endpoint(), c.extra_subscribers},
                       {&clock_reader, {std::string(tn::plant)}}},
                      cfg.loop.startup_timeout_s);
 
@@ -37,7 +39,7 @@ void run_reference_node(const NodeCommon& c) {
   auto publish = [&] {
     const auto message = to_message(generator.sample());
     writer.publish(message);
-    recorded.add(message);
+    observers.add(message);
   };
   publish();
   auto publish_up_to = [&](std::uint64_t step) {
@@ -47,12 +49,11 @@ void run_reference_node(const NodeCommon& c) {
     }
   };
   publish_up_to(lookahead);
+  const std::string tick_what = "/clock tick", plant(tn::plant);
   for (;;) {
     // The run ends at the last tick, or earlier when the plant ends it
     // (aborted: it reports why) and leaves.
-    const auto tick = guard.take_unless_ended(clock_reader, "/clock tick after t = " +
-                                                                std::to_string(published) + " steps",
-                                              std::string(tn::plant), std::string(tn::plant));
+    const auto tick = guard.take_unless_ended(clock_reader, tick_what, plant, plant);
     if (!tick) break;
     const double t = tick->clock().sec() + 1e-9 * tick->clock().nanosec();
     const auto k = static_cast<std::uint64_t>(std::max(0LL, std::llround(t / cfg.loop.control_period_s)));
@@ -61,7 +62,7 @@ void run_reference_node(const NodeCommon& c) {
   }
   guard.disarm();
   writer.wait_for_acknowledgments(std::chrono::seconds(2));
-  recorded.finish(std::chrono::seconds(2));
+  observers.finish(std::chrono::seconds(2));
 }
 
 }  // namespace fahv::lockstep

@@ -9,7 +9,7 @@
 namespace fahv::transport {
 
 /// `cdr` is one serialized batch (encapsulation header included) of DDS type
-/// `batch_dds_type` (topic::batches: "fahv_msgs::msg::dds_::PlantStateBatch_",
+/// `batch_dds_type` (topic::batch_feeds: "fahv_msgs::msg::dds_::PlantStateBatch_",
 /// "...ReferenceBatch_", "...ControlBatch_"). Returns samples[0 .. count-1], each
 /// serialized on its own. Throws std::runtime_error naming the type for an
 /// unknown type, a payload that does not deserialize, or count > 64.

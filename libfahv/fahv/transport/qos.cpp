@@ -14,18 +14,21 @@ struct Settings {
   std::int32_t depth;        // KEEP_LAST depth (ignored with KEEP_ALL)
   std::int32_t max_samples;  // resource limits
   bool asynchronous;         // writer publish mode
+  std::int32_t heartbeat_ms; // reliable writers' heartbeat period
 };
 
 Settings settings(QosProfile profile) {
   switch (profile) {
     case QosProfile::lockstep:
-      return {true, true, 1, kLockstepMaxSamples, false};
+      return {true, true, 1, kLockstepMaxSamples, false, 20};
     case QosProfile::lookahead:
-      return {true, true, 1, kLockstepMaxSamples, true};
+      return {true, true, 1, kLockstepMaxSamples, true, 20};
     case QosProfile::batch:
-      return {true, true, 1, kBatchMaxSamples, true};
+      // A slot holds 64 steps, so acknowledgements can come five times slower;
+      // fewer heartbeats wake the recorder less.
+      return {true, true, 1, kBatchMaxSamples, true, 100};
     case QosProfile::best_effort:
-      return {false, false, 1, 1, false};
+      return {false, false, 1, 1, false, 20};
   }
   throw std::invalid_argument("fahv::transport: unknown QoS profile.");
 }
@@ -97,13 +100,11 @@ dds::DataWriterQos writer_qos(QosProfile profile) {
   // queues it and Fast DDS's sender thread packs what is queued into as few
   // datagrams as fit, so a burst costs each reader one wake-up, not one per sample.
   q.publish_mode().kind = s.asynchronous ? dds::ASYNCHRONOUS_PUBLISH_MODE : dds::SYNCHRONOUS_PUBLISH_MODE;
-  // Heartbeats every 20 ms: a sample a reader missed is repaired well within the
+  // Heartbeats every 20 ms (batch: 100 ms): a sample a reader missed is repaired well within the
   // 2 s peer timeout, and acknowledgements free history slots quickly (the
   // Fast DDS default is 3 s).
-  // Batch writers: 100 ms (a batch slot holds 64 steps, so acknowledgements
-  // can come five times slower; fewer heartbeats wake the recorder less).
   q.reliable_writer_qos().times.heartbeatPeriod =
-      eprosima::fastrtps::Duration_t(0, profile == QosProfile::batch ? 100000000 : 20000000);
+      eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(s.heartbeat_ms) * 1000000u);
   return q;
 }
 
@@ -131,7 +132,7 @@ std::string describe_qos(QosProfile profile) {
     << "lifespan: infinite\n"
     << "liveliness: automatic, lease infinite (peer loss: participant lease 1 s)\n"
     << "data-sharing: off (the reliability protocol repairs start-up races; UDPv4 transport)\n"
-    << "heartbeat period: " << (profile == QosProfile::batch ? "100" : "20") << " ms (writers)\n"
+    << "heartbeat period: " << s.heartbeat_ms << " ms (writers)\n"
     << "memory policy: preallocated\n"
     << "publish mode: " << (s.asynchronous ? "asynchronous (bursts packed into few datagrams)" : "synchronous")
     << "\n";

@@ -70,12 +70,20 @@ inline constexpr TopicInfo control_batch{
 inline constexpr TopicInfo reference_batch{
     "rt/fahv/_batch/reference", "/fahv/_batch/reference", "fahv_msgs/msg/ReferenceBatch",
     "fahv_msgs::msg::dds_::ReferenceBatch_", node::reference, QosProfile::batch};
-inline constexpr std::array<TopicInfo, 3> batches{plant_state_batch, reference_batch, control_batch};
-/// The per-step topic whose samples a batch topic carries.
-constexpr TopicInfo batched_topic(const TopicInfo& batch) {
-  if (batch.dds_name == plant_state_batch.dds_name) return plant_state;
-  if (batch.dds_name == reference_batch.dds_name) return reference;
-  return control;
+/// Each batch feed and the per-step topic whose samples it carries.
+struct BatchFeed {
+  TopicInfo batch;
+  TopicInfo per_step;
+};
+inline constexpr std::array<BatchFeed, 3> batch_feeds{{{plant_state_batch, plant_state},
+                                                       {reference_batch, reference},
+                                                       {control_batch, control}}};
+/// The batch feed of a per-step topic, if it has one.
+constexpr std::optional<TopicInfo> batch_feed_of(const TopicInfo& per_step) {
+  for (const BatchFeed& f : batch_feeds) {
+    if (f.per_step.dds_name == per_step.dds_name) return f.batch;
+  }
+  return std::nullopt;
 }
 }  // namespace topic
 
@@ -84,8 +92,8 @@ constexpr std::optional<TopicInfo> find_topic(std::string_view name) {
   for (const TopicInfo& t : topic::all) {
     if (t.dds_name == name || t.ros_name == name) return t;
   }
-  for (const TopicInfo& t : topic::batches) {
-    if (t.dds_name == name || t.ros_name == name) return t;
+  for (const topic::BatchFeed& f : topic::batch_feeds) {
+    if (f.batch.dds_name == name || f.batch.ros_name == name) return f.batch;
   }
   return std::nullopt;
 }

@@ -241,20 +241,24 @@ TEST(TransportLanes, LockstepLaneIsPrivateObservableLaneIsTheDefaultPartition) {
   EXPECT_FALSE(observable_reader.try_take(g));
 }
 
-TEST(TransportLanes, ObservationWriterDeliversEverySampleInOrderInBatches) {
+using fahv::lockstep::ObserverFeeds;
+
+TEST(TransportLanes, PerStepCopyDeliversEverySampleInOrderInBursts) {
   Participant pub(118, "obs_pub"), sub(118, "obs_sub");
-  fahv::lockstep::ObservationWriter<PlantState> observed(pub, 50);
+  using Feeds = ObserverFeeds<fahv_msgs::msg::PlantStateBatch>;
+  Feeds observers(pub, Feeds::PerStepCopy::yes);
   PlantState s;
   s.step(999);
-  observed.add(s);  // nobody matched yet: dropped, as on a volatile topic
+  observers.add(s);  // nobody matched yet: dropped, as on a volatile topic
   Reader<PlantState> reader(sub);
-  ASSERT_TRUE(wait_for_peers("test", {observed.endpoint(), reader}, 10s));
-  constexpr std::uint64_t n = 123;  // two full batches and a partial one
+  ASSERT_NE(observers.per_step_endpoint(), nullptr);
+  ASSERT_TRUE(wait_for_peers("test", {*observers.per_step_endpoint(), reader}, 10s));
+  constexpr std::uint64_t n = 150;  // two full bursts and a partial one
   for (std::uint64_t k = 0; k < n; ++k) {
     s.step(k);
-    observed.add(s);
+    observers.add(s);
   }
-  ASSERT_TRUE(observed.finish(5s));
+  ASSERT_TRUE(observers.finish(5s));
   for (std::uint64_t k = 0; k < n; ++k) {
     PlantState g;
     ASSERT_TRUE(reader.wait_take(g, 2s)) << "sample " << k << " of " << n << " missing";
@@ -264,18 +268,20 @@ TEST(TransportLanes, ObservationWriterDeliversEverySampleInOrderInBatches) {
   EXPECT_FALSE(reader.try_take(extra));
 }
 
-TEST(TransportLanes, BatchWriterSendsFullBatchesThenTheRest) {
+TEST(TransportLanes, BatchFeedSendsFullBatchesThenTheRest) {
   Participant pub(119, "batch_pub"), sub(119, "batch_sub");
-  fahv::lockstep::BatchWriter<fahv_msgs::msg::ControlBatch> recorded(pub);
+  using Feeds = ObserverFeeds<fahv_msgs::msg::ControlBatch>;
+  Feeds observers(pub, Feeds::PerStepCopy::no);
+  EXPECT_EQ(observers.per_step_endpoint(), nullptr);
   Reader<fahv_msgs::msg::ControlBatch> reader(sub);
-  ASSERT_TRUE(wait_for_peers("test", {recorded.endpoint(), reader}, 10s));
+  ASSERT_TRUE(wait_for_peers("test", {observers.batch_endpoint(), reader}, 10s));
   constexpr std::uint64_t n = 130;  // 64 + 64 + 2
   Control c;
   for (std::uint64_t k = 0; k < n; ++k) {
     c.step(k);
-    recorded.add(c);
+    observers.add(c);
   }
-  ASSERT_TRUE(recorded.finish(5s));
+  ASSERT_TRUE(observers.finish(5s));
   std::uint64_t next = 0;
   for (std::uint32_t expected_count : {64u, 64u, 2u}) {
     fahv_msgs::msg::ControlBatch b;

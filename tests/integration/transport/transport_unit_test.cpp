@@ -29,10 +29,12 @@ TEST(TransportTopics, NamesFollowRos2Conventions) {
 }
 
 TEST(TransportTopics, BatchFeedsAreHiddenAndCarryTheirPerStepTopic) {
-  for (const TopicInfo& b : topic::batches) {
+  for (const topic::BatchFeed& f : topic::batch_feeds) {
+    const TopicInfo& b = f.batch;
     EXPECT_EQ(b.dds_name, "rt" + std::string(b.ros_name));
     EXPECT_NE(b.ros_name.find("/_batch/"), std::string_view::npos) << b.ros_name;
-    const TopicInfo per_step = topic::batched_topic(b);
+    const TopicInfo& per_step = f.per_step;
+    EXPECT_EQ(topic::batch_feed_of(per_step)->dds_name, b.dds_name);
     EXPECT_EQ(b.publisher, per_step.publisher);
     EXPECT_EQ(std::string(b.ros_type), std::string(per_step.ros_type) + "Batch");
     EXPECT_EQ(b.qos, QosProfile::batch);
