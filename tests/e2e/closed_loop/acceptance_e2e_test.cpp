@@ -41,12 +41,17 @@ Outcome fly(const std::string& tag, int domain, const std::vector<std::string>& 
   return o;
 }
 
-TEST(ClosedLoopAcceptance, AsmcHoldsCaseIINominalWithinTheBounds) {
-  const auto o = fly("case2_asmc", 178, {"--case", "case2", "--controller", "asmc", "--horizon", "20"});
+// The run finished (plant exit 0) with max |e_V| <= ev ft/s and max |e_h| <= eh ft.
+void expect_finished_within(const Outcome& o, double ev, double eh) {
   ASSERT_EQ(o.run.plant_code, 0) << o.run.plant_log;
   EXPECT_EQ(o.status, "finished");
-  EXPECT_LE(o.e_V, kMaxEV);
-  EXPECT_LE(o.e_h, kMaxEH);
+  EXPECT_LE(o.e_V, ev);
+  EXPECT_LE(o.e_h, eh);
+}
+
+TEST(ClosedLoopAcceptance, AsmcHoldsCaseIINominalWithinTheBounds) {
+  const auto o = fly("case2_asmc", 178, {"--case", "case2", "--controller", "asmc", "--horizon", "20"});
+  expect_finished_within(o, kMaxEV, kMaxEH);
 }
 
 TEST(ClosedLoopAcceptance, BaselineLosesCaseIIWhereTheAsmcHoldsIt) {
@@ -64,35 +69,23 @@ TEST(ClosedLoopAcceptance, BaselineLosesCaseIIWhereTheAsmcHoldsIt) {
 
 TEST(ClosedLoopAcceptance, AsmcStaysBoundedAtTheUpperUncertaintyCorner) {
   const auto o = fly("corner_up", 180, {"--case", "case2", "--horizon", "15"}, corner(1.1, 1.05));
-  ASSERT_EQ(o.run.plant_code, 0) << o.run.plant_log;
-  EXPECT_EQ(o.status, "finished");
-  EXPECT_LE(o.e_V, 2 * kMaxEV);
-  EXPECT_LE(o.e_h, 2 * kMaxEH);
+  expect_finished_within(o, 2 * kMaxEV, 2 * kMaxEH);
 }
 
 TEST(ClosedLoopAcceptance, AsmcStaysBoundedAtTheLowerUncertaintyCorner) {
   const auto o = fly("corner_low", 181, {"--case", "case2", "--horizon", "15"}, corner(0.9, 0.95));
-  ASSERT_EQ(o.run.plant_code, 0) << o.run.plant_log;
-  EXPECT_EQ(o.status, "finished");
-  EXPECT_LE(o.e_V, 2 * kMaxEV);
-  EXPECT_LE(o.e_h, 2 * kMaxEH);
+  expect_finished_within(o, 2 * kMaxEV, 2 * kMaxEH);
 }
 
 TEST(ClosedLoopAcceptance, AsmcStaysBoundedUnderTheDisturbance) {
   const auto o = fly("disturbance", 182, {"--case", "case2", "--horizon", "15"},
                      {{"  disturbance:\n    enabled: false", "  disturbance:\n    enabled: true"}});
-  ASSERT_EQ(o.run.plant_code, 0) << o.run.plant_log;
-  EXPECT_EQ(o.status, "finished");
-  EXPECT_LE(o.e_V, 2 * kMaxEV);
-  EXPECT_LE(o.e_h, 2 * kMaxEH);
+  expect_finished_within(o, 2 * kMaxEV, 2 * kMaxEH);
 }
 
 TEST(ClosedLoopAcceptance, AsmcFliesCaseIBounded) {
   const auto o = fly("case1_asmc", 183, {"--case", "case1", "--horizon", "15"});
-  ASSERT_EQ(o.run.plant_code, 0) << o.run.plant_log;
-  EXPECT_EQ(o.status, "finished");
-  EXPECT_LE(o.e_V, kMaxEV);
-  EXPECT_LE(o.e_h, 2 * kMaxEH);
+  expect_finished_within(o, kMaxEV, 2 * kMaxEH);
 }
 
 }  // namespace
