@@ -219,21 +219,31 @@ bool ParticipantCore::wait_peer(std::string_view name, bool lost, std::chrono::s
 void ParticipantCore::on_peer(PeerEvent::Kind kind, const rtps::GuidPrefix_t& prefix, std::string name) {
   std::function<void(const PeerEvent&)> callback;
   PeerEvent event{kind, std::move(name), prefix_string(prefix)};
+  const bool discovered = kind == PeerEvent::Kind::discovered;
   {
     std::lock_guard lock(peers_mutex_);
     Peer& peer = peers_[prefix];
-    if (kind == PeerEvent::Kind::discovered) {
+    if (discovered) {
       peer.name = event.name;
       peer.alive = true;
     } else {
       if (event.name.empty()) event.name = peer.name;
       if (peer.name.empty()) peer.name = event.name;
-      peer.alive = false;
     }
     callback = callback_;
   }
-  peers_cv_.notify_all();
+  // A discovery is visible at once (endpoint matches name the peer through
+  // it); a loss only after the callback has handled it, so whoever sees the
+  // loss (lost_peers, wait_peer) also sees what the callback recorded.
+  if (discovered) peers_cv_.notify_all();
   if (callback) callback(event);
+  if (!discovered) {
+    {
+      std::lock_guard lock(peers_mutex_);
+      peers_[prefix].alive = false;
+    }
+    peers_cv_.notify_all();
+  }
 }
 
 }  // namespace detail
