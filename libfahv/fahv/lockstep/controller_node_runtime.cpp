@@ -1,9 +1,8 @@
-#include <map>
-
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/node_runtimes.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/lockstep/plant_state_input.hpp"
+#include "fahv/lockstep/reference_window.hpp"
 #include "fahv/loop/controller_process.hpp"
 #include "fahv/transport/endpoint.hpp"
 
@@ -19,34 +18,24 @@ void run_controller_node(const NodeCommon& c) {
   // u_k to the plant on the lockstep lane; observers (ROS 2 tools) and the
   // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::Control> writer(participant, transport::Lane::lockstep);
-  ObserverFeeds<fahv_msgs::msg::ControlBatch> observers(
-      participant, ObserverFeeds<fahv_msgs::msg::ControlBatch>::PerStepCopy::yes);
+  ObserverFeeds<fahv_msgs::msg::ControlBatch> observers(participant);
   transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant, transport::Lane::lockstep);
-  transport::Reader<fahv_msgs::msg::Reference> reference_reader(participant);
+  ReferenceWindow references(participant);  // r_k from the reference node's batch feed
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::reference)},
                   cfg.loop.peer_timeout_s);
   guard.wait_matched({{&writer, {std::string(tn::plant)}},
                       {&observers.batch_endpoint(), c.extra_subscribers},
                       {&state_reader, {std::string(tn::plant)}},
-                      {&reference_reader, {std::string(tn::reference)}}},
+                      {&references.endpoint(), {std::string(tn::reference)}}},
                      cfg.loop.startup_timeout_s);
 
-  std::map<std::uint64_t, loop::ReferenceSample> refs;  // references that arrived early
   std::uint64_t expected = 0;
   for (;;) {
     const loop::StateSample x = take_plant_state(guard, state_reader, expected);
     if (x.status != loop::PlantStatus::kRunning) break;
-    while (refs.find(x.step) == refs.end()) {
-      const auto r = from_message(guard.take(reference_reader,
-                                             "reference for step " + std::to_string(x.step),
-                                             std::string(tn::reference)));
-      if (r.step >= x.step) refs.emplace(r.step, r);
-    }
-    const auto it = refs.find(x.step);
-    const auto message = to_message(controller.compute(x, it->second));
+    const auto message = to_message(controller.compute(x, references.take(guard, x.step)));
     writer.publish(message);
     observers.add(message);
-    refs.erase(refs.begin(), std::next(it));
     ++expected;
   }
   guard.disarm();

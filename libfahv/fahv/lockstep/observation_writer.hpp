@@ -1,18 +1,19 @@
-// What observers of a lockstep topic get (transport::Lane). Every sample a node
-// sends its lockstep peer also goes, in bursts of one batch (64 samples), to
+// What observers of a lockstep topic get (transport::Lane). Every sample a
+// node sends its lockstep peers also goes, in bursts of at most one batch (64
+// samples), to
 //   * the batch feed (fahv_msgs/msg/*Batch on /fahv/_batch/...), one message
-//     per batch, which the recorder reads and unpacks;
-//   * optionally the per-step topic on the default partition (what ROS 2 tools
-//     see), through an asynchronous writer that packs a burst into a few
-//     datagrams.
-// A feed costs nothing while nobody is matched on it; observers get every
-// sample from their match on, in order.
+//     per burst, which the recorder reads and unpacks (and, for the reference,
+//     the plant and the controller read: see reference_window.hpp);
+//   * the per-step topic on the default partition (what ROS 2 tools see),
+//     through an asynchronous writer that packs a burst into a few datagrams.
+// A burst goes out when a batch is full or at flush(). A feed costs nothing
+// while nobody is matched on it; observers get every sample from their match
+// on, in order.
 #pragma once
 
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -30,14 +31,11 @@ template <class Batch>
 class ObserverFeeds {
  public:
   using Sample = typename transport::MessageTraits<Batch>::Sample;
-  enum class PerStepCopy { yes, no };  ///< no: the node's own writer is on the default partition
-
-  ObserverFeeds(transport::Participant& participant, PerStepCopy per_step) : batch_writer_(participant) {
-    if (per_step == PerStepCopy::yes) {
-      per_step_.emplace(participant, transport::MessageTraits<Sample>::topic.dds_name,
-                        transport::QosProfile::lookahead, transport::Lane::observable);
-      pending_.reserve(capacity());
-    }
+  explicit ObserverFeeds(transport::Participant& participant)
+      : batch_writer_(participant),
+        per_step_(participant, transport::MessageTraits<Sample>::topic.dds_name, transport::QosProfile::lookahead,
+                  transport::Lane::observable) {
+    pending_.reserve(capacity());
   }
   ObserverFeeds(const ObserverFeeds&) = delete;
   ObserverFeeds& operator=(const ObserverFeeds&) = delete;
@@ -51,15 +49,15 @@ class ObserverFeeds {
 
   /// The batch feed, which the recorder must match before step 0.
   const transport::Endpoint& batch_endpoint() const { return batch_writer_; }
-  /// The per-step copy (nullptr without one).
-  const transport::Endpoint* per_step_endpoint() const { return per_step_ ? &*per_step_ : nullptr; }
+  /// The per-step copy on the default partition.
+  const transport::Endpoint& per_step_endpoint() const { return per_step_; }
   static constexpr std::size_t capacity() {
     return std::tuple_size_v<std::remove_cvref_t<decltype(std::declval<Batch>().samples())>>;
   }
 
   void add(const Sample& sample) {
     if (batch_writer_.matched_count() > 0) batch_.samples()[count_++] = sample;
-    if (per_step_ && per_step_->matched_count() > 0) pending_.push_back(sample);
+    if (per_step_.matched_count() > 0) pending_.push_back(sample);
     if (count_ == capacity() || pending_.size() == capacity()) flush();
   }
   void flush() {
@@ -68,21 +66,21 @@ class ObserverFeeds {
       batch_writer_.publish(batch_);
       count_ = 0;
     }
-    for (const Sample& s : pending_) per_step_->publish(s);
+    for (const Sample& s : pending_) per_step_.publish(s);
     pending_.clear();
   }
   /// Flushes and waits until every observer acknowledged every sample.
   bool finish(std::chrono::milliseconds timeout) {
     flush();
     const bool batch_acked = batch_writer_.wait_for_acknowledgments(timeout);
-    return (!per_step_ || per_step_->wait_for_acknowledgments(timeout)) && batch_acked;
+    return per_step_.wait_for_acknowledgments(timeout) && batch_acked;
   }
 
  private:
   transport::Writer<Batch> batch_writer_;
   Batch batch_;
   std::size_t count_ = 0;
-  std::optional<transport::Writer<Sample>> per_step_;
+  transport::Writer<Sample> per_step_;
   std::vector<Sample> pending_;
 };
 

@@ -1,11 +1,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/node_runtimes.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
+#include "fahv/lockstep/reference_window.hpp"
 #include "fahv/loop/plant_process.hpp"
 #include "fahv/loop/trace.hpp"
 #include "fahv/transport/endpoint.hpp"
@@ -25,11 +25,11 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   // x_k to the controller on the lockstep lane; observers (ROS 2 tools) and the
   // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant, transport::Lane::lockstep);
-  ObserverFeeds<fahv_msgs::msg::PlantStateBatch> state_observers(
-      participant, ObserverFeeds<fahv_msgs::msg::PlantStateBatch>::PerStepCopy::yes);
+  ObserverFeeds<fahv_msgs::msg::PlantStateBatch> state_observers(participant);
   transport::Writer<rosgraph_msgs::msg::Clock> clock_writer(participant);
   transport::Reader<fahv_msgs::msg::Control> control_reader(participant, transport::Lane::lockstep);
-  transport::Reader<fahv_msgs::msg::Reference> reference_reader(participant);
+  // r_k for the summary and the trace, from the reference node's batch feed.
+  ReferenceWindow references(participant);
 
   // x_k goes to the controller; the reference node only needs /clock (it runs
   // ahead of the plant, paced by the ticks).
@@ -43,7 +43,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
                       {&state_observers.batch_endpoint(), c.extra_subscribers},
                       {&clock_writer, with_extras({std::string(tn::reference)})},
                       {&control_reader, {std::string(tn::controller)}},
-                      {&reference_reader, {std::string(tn::reference)}}},
+                      {&references.endpoint(), {std::string(tn::reference)}}},
                      cfg.loop.startup_timeout_s);
 
   loop::SummaryAccumulator acc(cfg.controller.name, reference::case_name(cfg.reference.which),
@@ -51,24 +51,6 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   const auto progress_every = static_cast<std::uint64_t>(
       std::max(1.0, std::round(cfg.loop.progress_interval_s / cfg.loop.control_period_s)));
-  std::map<std::uint64_t, loop::ReferenceSample> early_refs;
-
-  // The reference of step k (it may arrive before or after the control of k).
-  auto reference_for = [&](std::uint64_t k) {
-    for (;;) {
-      auto it = early_refs.find(k);
-      if (it != early_refs.end()) {
-        loop::ReferenceSample r = it->second;
-        early_refs.erase(early_refs.begin(), std::next(it));
-        return r;
-      }
-      const auto r = from_message(guard.take(reference_reader, "reference for step " +
-                                                                   std::to_string(k),
-                                             std::string(tn::reference)));
-      if (r.step == k) return r;
-      if (r.step > k) early_refs.emplace(r.step, r);
-    }
-  };
 
   // /clock every clock_every() steps and at the last step (finished or aborted).
   const std::uint64_t clock_every = cfg.loop.clock_every();
@@ -85,7 +67,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   for (;;) {
     const loop::StateSample x = plant.current();
     if (plant.done()) {
-      const loop::ReferenceSample r = reference_for(x.step);
+      const loop::ReferenceSample r = references.take(guard, x.step);
       acc.add(x, r);
       if (trace) trace->write(x, r, nullptr);
       break;
@@ -99,7 +81,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
     }
     // x_k+1 first: the bookkeeping of step k below overlaps the controller's work.
     publish(plant.advance(u));
-    const loop::ReferenceSample r = reference_for(x.step);
+    const loop::ReferenceSample r = references.take(guard, x.step);
     acc.add(x, r);
     acc.add(u);
     if (trace) trace->write(x, r, &u);

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/node_runtimes.hpp"
@@ -19,15 +21,16 @@ void run_reference_node(const NodeCommon& c) {
   const std::uint64_t lookahead = cfg.loop.reference_lookahead_steps();
 
   transport::Participant participant(c.domain_id, std::string(tn::reference));
-  transport::Writer<fahv_msgs::msg::Reference> writer(participant);
-  // The writer above is already on the default partition: the batch feed only.
-  ObserverFeeds<fahv_msgs::msg::ReferenceBatch> observers(
-      participant, ObserverFeeds<fahv_msgs::msg::ReferenceBatch>::PerStepCopy::no);
+  // The batch feed carries the window to the plant, the controller and the
+  // recorder (one message per burst of up to 64 steps); ROS 2 tools get the
+  // per-step copy on /fahv/reference.
+  ObserverFeeds<fahv_msgs::msg::ReferenceBatch> feeds(participant);
   transport::Reader<rosgraph_msgs::msg::Clock> clock_reader(participant);
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::controller)},
                   cfg.loop.peer_timeout_s);
-  guard.wait_matched({{&writer, {std::string(tn::plant), std::string(tn::controller)}},
-                      {&observers.batch_endpoint(), c.extra_subscribers},
+  std::vector<std::string> window_readers{std::string(tn::plant), std::string(tn::controller)};
+  window_readers.insert(window_readers.end(), c.extra_subscribers.begin(), c.extra_subscribers.end());
+  guard.wait_matched({{&feeds.batch_endpoint(), window_readers},
                       {&clock_reader, {std::string(tn::plant)}}},
                      cfg.loop.startup_timeout_s);
 
@@ -36,17 +39,13 @@ void run_reference_node(const NodeCommon& c) {
   // (W = two clock periods). The controller still answers u_k only with r_k,
   // so simulated time cannot pass a step this node has not done.
   std::uint64_t published = 0;
-  auto publish = [&] {
-    const auto message = to_message(generator.sample());
-    writer.publish(message);
-    observers.add(message);
-  };
-  publish();
+  feeds.add(to_message(generator.sample()));
   auto publish_up_to = [&](std::uint64_t step) {
     for (step = std::min(step, last_step); published < step; ++published) {
       generator.advance();
-      publish();
+      feeds.add(to_message(generator.sample()));
     }
+    feeds.flush();  // the window goes out now, not when a batch is full
   };
   publish_up_to(lookahead);
   const std::string tick_what = "/clock tick", plant(tn::plant);
@@ -61,8 +60,7 @@ void run_reference_node(const NodeCommon& c) {
     publish_up_to(k + lookahead);
   }
   guard.disarm();
-  writer.wait_for_acknowledgments(std::chrono::seconds(2));
-  observers.finish(std::chrono::seconds(2));
+  feeds.finish(std::chrono::seconds(2));
 }
 
 }  // namespace fahv::lockstep

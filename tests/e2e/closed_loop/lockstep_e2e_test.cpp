@@ -117,7 +117,7 @@ TEST(LockstepE2E, StartUpTimeoutNamesTheMissingPeers) {
   EXPECT_NE(log.find("no subscriber matched on rt/fahv/plant/state (missing: controller_node)"), std::string::npos)
       << log;
   EXPECT_NE(log.find("no subscriber matched on rt/clock (missing: reference_node)"), std::string::npos) << log;
-  EXPECT_NE(log.find("no publisher matched on rt/fahv/reference (missing: reference_node)"), std::string::npos)
+  EXPECT_NE(log.find("no publisher matched on rt/fahv/_batch/reference (missing: reference_node)"), std::string::npos)
       << log;
 }
 

@@ -246,13 +246,12 @@ using fahv::lockstep::ObserverFeeds;
 TEST(TransportLanes, PerStepCopyDeliversEverySampleInOrderInBursts) {
   Participant pub(118, "obs_pub"), sub(118, "obs_sub");
   using Feeds = ObserverFeeds<fahv_msgs::msg::PlantStateBatch>;
-  Feeds observers(pub, Feeds::PerStepCopy::yes);
+  Feeds observers(pub);
   PlantState s;
   s.step(999);
   observers.add(s);  // nobody matched yet: dropped, as on a volatile topic
   Reader<PlantState> reader(sub);
-  ASSERT_NE(observers.per_step_endpoint(), nullptr);
-  ASSERT_TRUE(wait_for_peers("test", {*observers.per_step_endpoint(), reader}, 10s));
+  ASSERT_TRUE(wait_for_peers("test", {observers.per_step_endpoint(), reader}, 10s));
   constexpr std::uint64_t n = 150;  // two full bursts and a partial one
   for (std::uint64_t k = 0; k < n; ++k) {
     s.step(k);
@@ -271,8 +270,7 @@ TEST(TransportLanes, PerStepCopyDeliversEverySampleInOrderInBursts) {
 TEST(TransportLanes, BatchFeedSendsFullBatchesThenTheRest) {
   Participant pub(119, "batch_pub"), sub(119, "batch_sub");
   using Feeds = ObserverFeeds<fahv_msgs::msg::ControlBatch>;
-  Feeds observers(pub, Feeds::PerStepCopy::no);
-  EXPECT_EQ(observers.per_step_endpoint(), nullptr);
+  Feeds observers(pub);  // nobody reads the per-step copy: it sends nothing
   Reader<fahv_msgs::msg::ControlBatch> reader(sub);
   ASSERT_TRUE(wait_for_peers("test", {observers.batch_endpoint(), reader}, 10s));
   constexpr std::uint64_t n = 130;  // 64 + 64 + 2
@@ -290,6 +288,39 @@ TEST(TransportLanes, BatchFeedSendsFullBatchesThenTheRest) {
     for (std::uint32_t i = 0; i < b.count(); ++i) EXPECT_EQ(b.samples()[i].step(), next++);
   }
   EXPECT_EQ(next, n);
+}
+
+TEST(TransportLanes, BatchFeedFlushSendsWhatIsBufferedAtOnce) {
+  // reference_node sends each look-ahead window this way: a burst, then flush().
+  Participant pub(120, "flush_pub"), sub(120, "flush_sub");
+  using Feeds = ObserverFeeds<fahv_msgs::msg::ReferenceBatch>;
+  Feeds feeds(pub);
+  Reader<fahv_msgs::msg::ReferenceBatch> reader(sub);
+  ASSERT_TRUE(wait_for_peers("test", {feeds.batch_endpoint(), reader}, 10s));
+  Reference r;
+  std::uint64_t step = 0;
+  auto burst = [&](std::uint64_t n) {
+    for (std::uint64_t i = 0; i < n; ++i) {
+      r.step(step++);
+      feeds.add(r);
+    }
+    feeds.flush();
+  };
+  std::uint64_t next = 0;
+  auto expect_batch = [&](std::uint32_t count) {
+    fahv_msgs::msg::ReferenceBatch b;
+    ASSERT_TRUE(reader.wait_take(b, 2s)) << "batch starting at step " << next << " missing";
+    ASSERT_EQ(b.count(), count);
+    for (std::uint32_t i = 0; i < b.count(); ++i) EXPECT_EQ(b.samples()[i].step(), next++);
+  };
+  burst(10);
+  expect_batch(10);  // arrives without waiting for a full batch
+  burst(70);         // one full batch on the way, the rest at flush
+  expect_batch(64);
+  expect_batch(6);
+  feeds.flush();  // nothing buffered: nothing sent
+  fahv_msgs::msg::ReferenceBatch extra;
+  EXPECT_FALSE(reader.wait_take(extra, 300ms));
 }
 
 TEST(TransportPeers, WaitForPeersNamesTheMissingPublisher) {
