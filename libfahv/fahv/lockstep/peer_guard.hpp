@@ -12,6 +12,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "fahv/transport/endpoint.hpp"
@@ -58,17 +60,19 @@ class PeerGuard {
   void disarm() { armed_ = false; }
 
   /// Waits for the next sample on `reader`, checking the peers every 50 ms.
-  template <class T>
-  T take(transport::Reader<T>& reader, const std::string& what, const std::string& from) const {
+  /// `what` names the sample in error messages: a string, or a callable that
+  /// returns one (built only when a message is, not on every step).
+  template <class T, class What>
+  T take(transport::Reader<T>& reader, const What& what, std::string_view from) const {
     return *take_impl(reader, what, from, nullptr);
   }
 
   /// As take(), but returns nullopt once `ender` has left the run cleanly
   /// (removed its participant, nobody dropped): for a node whose run ends when
   /// that peer ends it (the reference node, with the plant).
-  template <class T>
-  std::optional<T> take_unless_ended(transport::Reader<T>& reader, const std::string& what,
-                                     const std::string& from, const std::string& ender) const {
+  template <class T, class What>
+  std::optional<T> take_unless_ended(transport::Reader<T>& reader, const What& what, std::string_view from,
+                                     const std::string& ender) const {
     return take_impl(reader, what, from, &ender);
   }
 
@@ -77,8 +81,17 @@ class PeerGuard {
  private:
   static std::string seconds(double s);
 
-  template <class T>
-  std::optional<T> take_impl(transport::Reader<T>& reader, const std::string& what, const std::string& from,
+  template <class What>
+  static std::string describe(const What& what) {
+    if constexpr (std::is_invocable_v<const What&>) {
+      return what();
+    } else {
+      return std::string(what);
+    }
+  }
+
+  template <class T, class What>
+  std::optional<T> take_impl(transport::Reader<T>& reader, const What& what, std::string_view from,
                              const std::string* ender) const {
     T out;
     const auto deadline = std::chrono::steady_clock::now() +
@@ -89,12 +102,12 @@ class PeerGuard {
                                                 std::chrono::milliseconds(50));
       if (reader.wait_take(out, slice)) return out;
       if (transport::stop_requested()) {
-        throw LockstepError(name_ + ": interrupted while waiting for " + what, kExitInterrupted);
+        throw LockstepError(name_ + ": interrupted while waiting for " + describe(what), kExitInterrupted);
       }
       if (ender != nullptr && ended_by(*ender)) return std::nullopt;
       check();
       if (std::chrono::steady_clock::now() >= deadline) {
-        throw LockstepError(name_ + ": no " + what + " from " + from + " within " +
+        throw LockstepError(name_ + ": no " + describe(what) + " from " + std::string(from) + " within " +
                                 seconds(timeout_s_) + " (peer silent); stopping",
                             kExitPeer);
       }

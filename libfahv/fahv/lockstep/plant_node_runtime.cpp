@@ -73,7 +73,7 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
       break;
     }
     const auto u = from_message(guard.take(
-        control_reader, "control for step " + std::to_string(x.step), std::string(tn::controller)));
+        control_reader, [&x] { return "control for step " + std::to_string(x.step); }, tn::controller));
     if (u.step != x.step) {
       throw LockstepError("plant_node: expected control for step " + std::to_string(x.step) +
                               ", received step " + std::to_string(u.step) + " from controller_node",

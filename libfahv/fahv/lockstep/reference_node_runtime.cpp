@@ -48,11 +48,11 @@ void run_reference_node(const NodeCommon& c) {
     feeds.flush();  // the window goes out now, not when a batch is full
   };
   publish_up_to(lookahead);
-  const std::string tick_what = "/clock tick", plant(tn::plant);
+  const std::string plant(tn::plant);
   for (;;) {
     // The run ends at the last tick, or earlier when the plant ends it
     // (aborted: it reports why) and leaves.
-    const auto tick = guard.take_unless_ended(clock_reader, tick_what, plant, plant);
+    const auto tick = guard.take_unless_ended(clock_reader, "/clock tick", plant, plant);
     if (!tick) break;
     const double t = tick->clock().sec() + 1e-9 * tick->clock().nanosec();
     const auto k = static_cast<std::uint64_t>(std::max(0LL, std::llround(t / cfg.loop.control_period_s)));

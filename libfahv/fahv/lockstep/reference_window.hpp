@@ -35,8 +35,8 @@ class ReferenceWindow {
                                 std::to_string(window_.front().step) + ")",
                             kExitPeer);
       }
-      const auto batch = guard.take(reader_, "reference for step " + std::to_string(k),
-                                    std::string(transport::node::reference));
+      const auto batch = guard.take(
+          reader_, [k] { return "reference for step " + std::to_string(k); }, transport::node::reference);
       if (batch.count() > batch.samples().size()) {
         throw LockstepError(guard.name() + ": a reference batch from reference_node claims " +
                                 std::to_string(batch.count()) + " samples (at most " +
