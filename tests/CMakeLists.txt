@@ -26,6 +26,8 @@ function(fahv_add_gtest name)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(support)
+
 file(GLOB fahv_test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/integration/*
   ${CMAKE_CURRENT_SOURCE_DIR}/integration ${CMAKE_CURRENT_SOURCE_DIR}/e2e ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*)

@@ -1,12 +1,8 @@
 #include "dds_roundtrip.hpp"
 
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,9 +11,8 @@
 #include <string_view>
 #include <thread>
 
+#include "child_process.hpp"
 #include "fahv/transport/transport.hpp"
-
-extern char** environ;
 
 namespace fahv::bench {
 namespace {
@@ -31,51 +26,6 @@ constexpr std::string_view kPingTopic = "rt/fahv_bench/ping";
 constexpr std::string_view kPongTopic = "rt/fahv_bench/pong";
 constexpr const char* kEchoFlag = "--dds-roundtrip-echo";
 constexpr std::uint8_t kQuit = 2;  // PlantState.status "aborted" ends the echo
-
-// The echo process; SIGKILLed and reaped if still running when this goes.
-class EchoProcess {
- public:
-  EchoProcess(const std::string& exe, int domain) {
-    std::string flag = kEchoFlag, dom = std::to_string(domain), path = exe;
-    char* argv[] = {path.data(), flag.data(), dom.data(), nullptr};
-    const int rc = posix_spawn(&pid_, path.c_str(), nullptr, nullptr, argv, environ);
-    if (rc != 0) {
-      throw std::runtime_error("bench_dds_roundtrip: cannot start the echo process " + exe + ": " + std::strerror(rc) + ".");
-    }
-  }
-  EchoProcess(const EchoProcess&) = delete;
-  EchoProcess& operator=(const EchoProcess&) = delete;
-  ~EchoProcess() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      reap();
-    }
-  }
-  // Waits up to `timeout` for a clean exit; false if it had to be killed.
-  bool wait_exit(std::chrono::milliseconds timeout) {
-    const auto deadline = Clock::now() + timeout;
-    while (Clock::now() < deadline) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    ::kill(pid_, SIGKILL);
-    reap();
-    return false;
-  }
-
- private:
-  void reap() {
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    pid_ = -1;
-  }
-  pid_t pid_ = -1;
-};
 
 std::string self_executable() {
   char buf[4096];
@@ -135,7 +85,9 @@ RoundtripResult measure_raw_roundtrip(const RoundtripOptions& options) {
   ping_writer.set_expected_peers({"bench_echo_node"});
   pong_reader.set_expected_peers({"bench_echo_node"});
 
-  EchoProcess echo(options.echo_executable.empty() ? self_executable() : options.echo_executable, options.domain);
+  // The echo process; SIGKILLed and reaped if still running when this goes.
+  const std::string echo_exe = options.echo_executable.empty() ? self_executable() : options.echo_executable;
+  fahv::testing::ChildProcess echo("roundtrip_echo", {echo_exe, kEchoFlag, std::to_string(options.domain)});
   ft::wait_for_peers("bench_ping_node", {ping_writer, pong_reader},
                      std::chrono::milliseconds(static_cast<long>(options.match_timeout_s * 1000)));
 
@@ -173,7 +125,7 @@ RoundtripResult measure_raw_roundtrip(const RoundtripOptions& options) {
 
   ping.status(kQuit);
   ping_writer.publish(ping);
-  echo.wait_exit(std::chrono::seconds(3));
+  if (!echo.wait_for(std::chrono::seconds(3))) echo.kill_and_reap();
 
   std::sort(rtt_us.begin(), rtt_us.end());
   auto quantile = [&](double q) {

@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using fahv::bench::median;
 using fahv::bench::node_binary;
-using fahv::e2e::ProcessGuard;
+using fahv::testing::ChildProcess;
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     fs::create_directories(dir);
     const fs::path gains = dir / "gains.yaml";
     {
-      ProcessGuard synth("synthesis_tool", {node_binary("synthesis_tool"), "--out", gains.string(), "--quiet"},
+      ChildProcess synth("synthesis_tool", {node_binary("synthesis_tool"), "--out", gains.string(), "--quiet"},
                          dir / "synthesis.log");
       const auto code = synth.wait_for(std::chrono::minutes(5));
       if (!code || *code != 0) throw std::runtime_error("synthesis_tool failed; log: " + (dir / "synthesis.log").string());

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "process_guard.hpp"
+#include "child_process.hpp"
 
 namespace fahv::bench {
 
@@ -51,16 +51,16 @@ struct Flight {
 
 /// Flies once; returns the plant's steps/s. Throws naming the node that failed.
 inline double fly(const Flight& f, int index) {
-  using fahv::e2e::ProcessGuard;
+  using fahv::testing::ChildProcess;
   const std::string tag = (f.record ? "rec" : "norec") + std::to_string(index);
   const fs::path json = f.dir / ("summary_" + tag + ".json");
   std::vector<std::string> common{"--gains", f.gains.string(), "--domain", std::to_string(f.domain),
                                   "--horizon", std::to_string(f.horizon_s)};
   if (!f.config.empty()) common.insert(common.end(), {"--config", f.config.string()});
   if (f.record) common.push_back("--with-recorder");
-  std::vector<std::unique_ptr<ProcessGuard>> procs;
+  std::vector<std::unique_ptr<ChildProcess>> procs;
   auto start = [&](const std::string& node, std::vector<std::string> argv) {
-    procs.push_back(std::make_unique<ProcessGuard>(node, std::move(argv), f.dir / (node + "_" + tag + ".log")));
+    procs.push_back(std::make_unique<ChildProcess>(node, std::move(argv), f.dir / (node + "_" + tag + ".log")));
   };
   auto node_argv = [&](const std::string& node, std::vector<std::string> extra) {
     std::vector<std::string> argv{node_binary(node)};

@@ -81,10 +81,10 @@ void expect_others_stop_after_kill(const std::string& victim, int domain) {
   ASSERT_TRUE(g.wait_all(10s)) << "survivors did not stop";
   for (const auto& [name, i] : idx) {
     if (name == victim) continue;
-    const double after = std::chrono::duration<double>(g[i].ended - killed_at).count();
+    const double after = std::chrono::duration<double>(g[i].ended_at() - killed_at).count();
     EXPECT_LT(after, 2.0) << name << " stopped " << after << " s after the kill; its log:\n"
                           << g.log(i);
-    EXPECT_EQ(g[i].exit_code, 2) << name << ": " << g.log(i);
+    EXPECT_EQ(g.exit_code(i), 2) << name << ": " << g.log(i);
     EXPECT_NE(g.log(i).find(victim), std::string::npos)
         << name << " does not name " << victim << ": " << g.log(i);
     ::testing::Test::RecordProperty(name + "_stopped_after_s", std::to_string(after));
@@ -111,7 +111,7 @@ TEST(LockstepE2E, StartUpTimeoutNamesTheMissingPeers) {
   const auto p = g.start("plant_node", {bin("plant_node/plant_node"), "--config", config.string(),
                                         "--gains", shared_gains().string(), "--domain", "176"});
   ASSERT_TRUE(g.wait_all(10s));
-  EXPECT_EQ(g[p].exit_code, 2);
+  EXPECT_EQ(g.exit_code(p), 2);
   const std::string log = g.log(p);
   EXPECT_NE(log.find("peers missing after 1 s"), std::string::npos) << log;
   EXPECT_NE(log.find("no subscriber matched on rt/fahv/plant/state (missing: controller_node)"), std::string::npos)
@@ -129,7 +129,7 @@ TEST(LockstepE2E, BadConfigurationIsAClearErrorNamingFileAndKey) {
                                              config.string(), "--gains", shared_gains().string(),
                                              "--domain", "177"});
   ASSERT_TRUE(g.wait_all(10s));
-  EXPECT_EQ(g[c].exit_code, 1);
+  EXPECT_EQ(g.exit_code(c), 1);
   EXPECT_NE(g.log(c).find(config.string() + ": key 'loop.control_period_s' = '-1'"),
             std::string::npos)
       << g.log(c);

@@ -23,13 +23,13 @@
 #include "fahv/recording/mcap_reader.hpp"
 #include "fahv/transport/topics.hpp"
 #include "fahv_msgs/msg/PlantStatePubSubTypes.h"
-#include "process_guard.hpp"
+#include "child_process.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-using fahv::e2e::ProcessGuard;
+using fahv::testing::ChildProcess;
 using fahv::recording::McapReader;
 using fahv::recording::MessageView;
 using fahv::recording::SummarySource;
@@ -73,7 +73,7 @@ class Flight {
   fs::path trace() const { return dir_ / "trace.csv"; }
   const fs::path& dir() const { return dir_; }
 
-  ProcessGuard& start_recorder(std::vector<std::string> extra = {}) {
+  ChildProcess& start_recorder(std::vector<std::string> extra = {}) {
     std::vector<std::string> argv{bin("recorder_node"), "--domain", std::to_string(domain_), "--out", mcap().string()};
     argv.insert(argv.end(), extra.begin(), extra.end());
     return start("recorder_node", argv);
@@ -92,7 +92,7 @@ class Flight {
     cmd("controller_node", {});
     cmd("plant_node", {"--trace", trace().string()});
   }
-  ProcessGuard& proc(const std::string& name) {
+  ChildProcess& proc(const std::string& name) {
     for (auto& p : procs_) {
       if (p->name() == name) return *p;
     }
@@ -115,15 +115,15 @@ class Flight {
   }
 
  private:
-  ProcessGuard& start(const std::string& name, const std::vector<std::string>& argv) {
-    procs_.push_back(std::make_unique<ProcessGuard>(name, argv, dir_ / (name + ".log")));
+  ChildProcess& start(const std::string& name, const std::vector<std::string>& argv) {
+    procs_.push_back(std::make_unique<ChildProcess>(name, argv, dir_ / (name + ".log")));
     return *procs_.back();
   }
 
   fs::path dir_;
   int domain_;
   double horizon_;
-  std::vector<std::unique_ptr<ProcessGuard>> procs_;
+  std::vector<std::unique_ptr<ChildProcess>> procs_;
 };
 
 struct TraceCsv {
@@ -195,7 +195,7 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
   require_npm_reader();
   const double horizon = 3.0;
   Flight run("full", 150, horizon);
-  ProcessGuard& recorder = run.start_recorder();
+  ChildProcess& recorder = run.start_recorder();
   run.start_nodes();
   for (const char* n : {"plant_node", "reference_node", "controller_node"}) {
     const auto code = run.proc(n).wait_for(90s);
@@ -275,7 +275,7 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
 
 TEST(RecorderE2E, SigtermMidRunLeavesAnIndexedFile) {
   Flight run("sigterm", 151, 60.0);
-  ProcessGuard& recorder = run.start_recorder();
+  ChildProcess& recorder = run.start_recorder();
   run.start_nodes();
   ASSERT_TRUE(run.wait_mcap_size(64 * 1024, 60s)) << "no data recorded\n" << run.logs();
   recorder.signal(SIGTERM);
@@ -291,7 +291,7 @@ TEST(RecorderE2E, SigtermMidRunLeavesAnIndexedFile) {
 
 TEST(RecorderE2E, KilledPlantMidRunRecorderFinalizesWithinThreeSeconds) {
   Flight run("killplant", 152, 60.0);
-  ProcessGuard& recorder = run.start_recorder();
+  ChildProcess& recorder = run.start_recorder();
   run.start_nodes();
   ASSERT_TRUE(run.wait_mcap_size(64 * 1024, 60s)) << "no data recorded\n" << run.logs();
   run.proc("plant_node").signal(SIGKILL);
@@ -308,7 +308,7 @@ TEST(RecorderE2E, KilledPlantMidRunRecorderFinalizesWithinThreeSeconds) {
 TEST(RecorderE2E, KilledRecorderLeavesAFileReadableUpToItsLastChunk) {
   require_npm_reader();
   Flight run("killrec", 153, 60.0);
-  ProcessGuard& recorder = run.start_recorder();
+  ChildProcess& recorder = run.start_recorder();
   run.start_nodes();
   ASSERT_TRUE(run.wait_mcap_size(64 * 1024, 60s)) << "no data recorded\n" << run.logs();
   std::this_thread::sleep_for(700ms);  // past a flush period

@@ -77,10 +77,10 @@ inline DistributedRun fly_distributed(const std::filesystem::path& dir, const st
                                             {"--trace", run.trace.string(), "--summary-json",
                                              run.summary_json.string(), "--no-progress"}));
   EXPECT_TRUE(g.wait_all(timeout)) << "the run did not end within the timeout";
-  g.kill_all(SIGKILL);
-  run.plant_code = g[p].exit_code;
-  run.reference_code = g[r].exit_code;
-  run.controller_code = g[c].exit_code;
+  g.kill_all();
+  run.plant_code = g.exit_code(p);
+  run.reference_code = g.exit_code(r);
+  run.controller_code = g.exit_code(c);
   run.plant_log = g.log(p);
   run.reference_log = g.log(r);
   run.controller_log = g.log(c);

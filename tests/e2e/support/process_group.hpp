@@ -3,24 +3,19 @@
 // outlives its test even when an assertion fails.
 #pragma once
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "child_process.hpp"
 
 namespace fahv::e2e {
 
@@ -45,56 +40,26 @@ inline std::string bin(const std::string& rel) { return std::string(FAHV_BINARY_
 
 class ProcessGroup {
  public:
-  struct Proc {
-    std::string name;
-    pid_t pid = -1;
-    std::filesystem::path log;
-    bool done = false;
-    int exit_code = -1;  ///< exit status, or 128 + signal
-    std::chrono::steady_clock::time_point ended;
-  };
+  using Child = fahv::testing::ChildProcess;
 
   explicit ProcessGroup(std::filesystem::path log_dir) : log_dir_(std::move(log_dir)) {}
-  ~ProcessGroup() { kill_all(SIGKILL); }
   ProcessGroup(const ProcessGroup&) = delete;
   ProcessGroup& operator=(const ProcessGroup&) = delete;
 
   /// Starts argv[0] with stdout and stderr into <log_dir>/<name>.log.
   std::size_t start(const std::string& name, const std::vector<std::string>& argv) {
-    Proc p;
-    p.name = name;
-    p.log = log_dir_ / (name + ".log");
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, p.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    const int rc = posix_spawn(&p.pid, args[0], &fa, nullptr, args.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0) throw std::runtime_error("cannot start " + argv[0]);
-    procs_.push_back(p);
+    procs_.push_back(std::make_unique<Child>(name, argv, log_dir_ / (name + ".log")));
     return procs_.size() - 1;
   }
 
-  Proc& operator[](std::size_t i) { return procs_[i]; }
+  Child& operator[](std::size_t i) { return *procs_[i]; }
+  /// Exit code of process i, -1 while it runs.
+  int exit_code(std::size_t i) { return procs_[i]->exit_code().value_or(-1); }
 
   /// Reaps whatever has ended; returns true if every process has.
   bool poll() {
     bool all = true;
-    for (auto& p : procs_) {
-      if (p.done) continue;
-      int status = 0;
-      const pid_t r = ::waitpid(p.pid, &status, WNOHANG);
-      if (r == p.pid) {
-        p.done = true;
-        p.ended = std::chrono::steady_clock::now();
-        p.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      } else {
-        all = false;
-      }
-    }
+    for (auto& p : procs_) all = !p->running() && all;
     return all;
   }
 
@@ -108,26 +73,16 @@ class ProcessGroup {
     return true;
   }
 
-  void kill(std::size_t i, int sig) {
-    if (!procs_[i].done) ::kill(procs_[i].pid, sig);
+  void kill(std::size_t i, int sig) { procs_[i]->signal(sig); }
+  void kill_all() {
+    for (auto& p : procs_) p->kill_and_reap();
   }
 
-  void kill_all(int sig) {
-    for (auto& p : procs_) {
-      if (!p.done) {
-        ::kill(p.pid, sig);
-        int status = 0;
-        ::waitpid(p.pid, &status, 0);
-        p.done = true;
-      }
-    }
-  }
-
-  std::string log(std::size_t i) const { return read_file(procs_[i].log); }
+  std::string log(std::size_t i) const { return procs_[i]->log_text(); }
 
  private:
   std::filesystem::path log_dir_;
-  std::vector<Proc> procs_;
+  std::vector<std::unique_ptr<Child>> procs_;  // destroyed: SIGKILLed and reaped
 };
 
 }  // namespace fahv::e2e

@@ -1,55 +1,27 @@
 // A writer killed with SIGKILL leaves a file that both the npm streaming reader
 // and the C++ reader's recovery scan read up to the last complete chunk.
 #include <gtest/gtest.h>
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <thread>
 
+#include "child_process.hpp"
 #include "fahv/recording/cdr_decoder.hpp"
 #include "fahv/recording/mcap_reader.hpp"
 #include "mini_json.hpp"
 #include "npm_check.hpp"
 #include "test_support.hpp"
 
-extern char** environ;
-
 namespace fahv::recording::testing {
 namespace {
-
-// Kills (SIGKILL) and reaps the child however the test exits.
-struct ChildGuard {
-  pid_t pid = -1;
-  ~ChildGuard() { stop(); }
-  int stop() {
-    int status = 0;
-    if (pid > 0) {
-      ::kill(pid, SIGKILL);
-      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-      }
-      pid = -1;
-    }
-    return status;
-  }
-};
 
 TEST(KillDashNine, RecoveryReadsEveryCompleteChunk) {
   require_npm_reader();
   const auto dir = fresh_dir("kill");
   const auto file = dir / "killed.mcap";
-  ChildGuard child;
-  const std::string exe = FAHV_FOREVER_WRITER;
-  const std::string arg = file.string();
-  char* argv[] = {const_cast<char*>(exe.c_str()), const_cast<char*>(arg.c_str()), nullptr};
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  ASSERT_EQ(::posix_spawn(&child.pid, exe.c_str(), &fa, nullptr, argv, environ), 0) << exe;
-  posix_spawn_file_actions_destroy(&fa);
+  // stdout (the writer's progress) goes to a log next to the file.
+  fahv::testing::ChildProcess child("mcap_forever_writer", {FAHV_FOREVER_WRITER, file.string()}, dir / "writer.log");
 
   // Wait until several chunks are on disk.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -57,15 +29,11 @@ TEST(KillDashNine, RecoveryReadsEveryCompleteChunk) {
   while (std::chrono::steady_clock::now() < deadline) {
     const auto size = std::filesystem::file_size(file, ec);
     if (!ec && size > 200 * 1024) break;
-    int early = 0;
-    if (::waitpid(child.pid, &early, WNOHANG) == child.pid) {
-      child.pid = -1;  // already reaped
-      FAIL() << "the writer exited early with status " << early;
-    }
+    ASSERT_TRUE(child.running()) << "the writer exited early with code " << child.exit_code().value_or(-1) << ": "
+                                 << child.log_text();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  const int status = child.stop();
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "status " << status;
+  ASSERT_EQ(child.kill_and_reap(), 128 + SIGKILL);
   ASSERT_GT(std::filesystem::file_size(file), 200U * 1024U) << "the writer did not produce chunks in 30 s";
 
   // C++: no footer, so the summary comes from the recovery scan.

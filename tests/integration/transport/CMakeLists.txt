@@ -10,6 +10,6 @@ fahv_add_gtest(test_transport_unit SOURCES transport_unit_test.cpp DEPS fahv::tr
 add_executable(transport_peer_helper transport_peer_helper.cpp)
 target_link_libraries(transport_peer_helper PRIVATE fahv::transport fahv_warnings)
 
-fahv_add_gtest(test_transport SOURCES transport_test.cpp DEPS fahv::transport fahv::lockstep LABEL integration TIMEOUT 120)
+fahv_add_gtest(test_transport SOURCES transport_test.cpp DEPS fahv::transport fahv::lockstep fahv_test_support LABEL integration TIMEOUT 120)
 add_dependencies(test_transport transport_peer_helper)
 target_compile_definitions(test_transport PRIVATE FAHV_PEER_HELPER="$<TARGET_FILE:transport_peer_helper>")

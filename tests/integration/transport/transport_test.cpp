@@ -1,11 +1,8 @@
-// fahv::transport over real DDS. Each test uses its own domain id (110-119) so
+// fahv::transport over real DDS. Each test uses its own domain id (110-120) so
 // that it can run in parallel with other tests.
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <bit>
 #include <chrono>
@@ -17,10 +14,9 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/transport/transport.hpp"
-
-extern char** environ;
 
 using namespace fahv::transport;
 using namespace std::chrono_literals;
@@ -30,36 +26,6 @@ using fahv_msgs::msg::Reference;
 using rosgraph_msgs::msg::Clock;
 
 namespace {
-
-// A child process that is SIGKILLed and reaped when the guard goes, whatever
-// the test did (assertion failures included).
-class ChildProcess {
- public:
-  explicit ChildProcess(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int rc = posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ);
-    if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
-  }
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
-  ~ChildProcess() { kill_and_reap(); }
-  pid_t pid() const { return pid_; }
-  // SIGKILL, then waitpid; returns the wait status.
-  int kill_and_reap() {
-    if (pid_ <= 0) return status_;
-    ::kill(pid_, SIGKILL);
-    while (::waitpid(pid_, &status_, 0) < 0 && errno == EINTR) {
-    }
-    pid_ = -1;
-    return status_;
-  }
-
- private:
-  pid_t pid_ = -1;
-  int status_ = 0;
-};
 
 template <class T>
 bool same_bits(const T& a, const T& b) {
@@ -347,7 +313,7 @@ TEST(TransportPeers, KilledPeerIsReportedLostWithinLease) {
   Reader<PlantState> reader(parent);
   reader.set_expected_peers({"helper_node"});
 
-  ChildProcess child({FAHV_PEER_HELPER, std::to_string(domain), "helper_node"});
+  fahv::testing::ChildProcess child("transport_peer_helper", {FAHV_PEER_HELPER, std::to_string(domain), "helper_node"});
   ASSERT_TRUE(wait_for_peers("test_parent_node", {reader}, 20s));
   PlantState s;
   ASSERT_TRUE(reader.wait_take(s, 5s)) << "the helper published nothing";
@@ -356,8 +322,7 @@ TEST(TransportPeers, KilledPeerIsReportedLostWithinLease) {
   EXPECT_TRUE(parent.lost_peers().empty());
 
   const auto killed_at = std::chrono::steady_clock::now();
-  const int status = child.kill_and_reap();
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  ASSERT_EQ(child.kill_and_reap(), 128 + SIGKILL);
   ASSERT_TRUE(parent.wait_peer_lost("helper_node", 2500ms)) << "the killed peer was not reported lost within 2.5 s";
   const double detected_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
   std::printf("killed peer reported lost after %.3f s\n", detected_s);
