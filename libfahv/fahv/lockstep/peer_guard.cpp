@@ -1,8 +1,9 @@
 #include "fahv/lockstep/peer_guard.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <thread>
 
 namespace fahv::lockstep {
 
@@ -70,36 +71,14 @@ void PeerGuard::check() const {
 }
 
 void PeerGuard::wait_matched(const std::vector<Need>& needs, double timeout_s) const {
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(timeout_s));
-  for (;;) {
-    std::string missing;
-    for (const auto& need : needs) {
-      const auto matched = need.endpoint->matched_peers();
-      std::string absent;
-      for (const auto& p : need.peers) {
-        if (std::find(matched.begin(), matched.end(), p) == matched.end()) {
-          absent += (absent.empty() ? "" : ", ") + p;
-        }
-      }
-      if (!absent.empty()) {
-        missing += (missing.empty() ? "" : "; ") + std::string(need.endpoint->is_reader()
-                                                                   ? "no publisher matched on "
-                                                                   : "no subscriber matched on ") +
-                   need.endpoint->topic_name() + " (missing: " + absent + ")";
-      }
-    }
-    if (missing.empty()) return;
-    if (transport::stop_requested()) {
-      throw LockstepError(name_ + ": interrupted while waiting for peers", kExitInterrupted);
-    }
-    if (std::chrono::steady_clock::now() >= deadline) {
-      throw LockstepError(name_ + ": peers missing after " + seconds(timeout_s) + ": " + missing,
-                          kExitPeer);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  bool met = false;
+  try {
+    met = transport::wait_for_peers(
+        name_, needs, std::chrono::milliseconds(static_cast<std::int64_t>(std::llround(timeout_s * 1000.0))));
+  } catch (const std::runtime_error& e) {
+    throw LockstepError(e.what(), kExitPeer);
   }
+  if (!met) throw LockstepError(name_ + ": interrupted while waiting for peers", kExitInterrupted);
 }
 
 }  // namespace fahv::lockstep

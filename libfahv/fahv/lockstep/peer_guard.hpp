@@ -41,10 +41,7 @@ class LockstepError : public std::runtime_error {
   int exit_code_;
 };
 
-struct Need {
-  const transport::Endpoint* endpoint;
-  std::vector<std::string> peers;  ///< nodes that must be matched on this endpoint
-};
+using Need = transport::PeerNeed;
 
 class PeerGuard {
  public:

@@ -185,42 +185,51 @@ std::string join(const std::vector<std::string>& v) {
 
 }  // namespace
 
-bool wait_for_peers(std::string_view node_name, std::initializer_list<std::reference_wrapper<const Endpoint>> endpoints,
-                    std::chrono::milliseconds timeout, std::size_t min_matches) {
+namespace {
+
+// Who of `need` is not matched yet (empty when the need is met).
+std::vector<std::string> missing_peers(const PeerNeed& need) {
+  const std::vector<std::string> matched = need.endpoint->matched_peers();
+  if (need.any_one) {
+    if (!matched.empty()) return {};
+    const auto& expected = need.endpoint->expected_peers();
+    return expected.empty() ? std::vector<std::string>{"unknown"} : expected;
+  }
+  std::vector<std::string> missing;
+  for (const auto& p : need.peers) {
+    if (std::find(matched.begin(), matched.end(), p) == matched.end()) missing.push_back(p);
+  }
+  return missing;
+}
+
+}  // namespace
+
+bool wait_for_peers(std::string_view node_name, const std::vector<PeerNeed>& needs, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  auto all_matched = [&] {
-    return std::all_of(endpoints.begin(), endpoints.end(),
-                       [&](const Endpoint& e) { return e.matched_count() >= min_matches; });
-  };
-  while (!all_matched()) {
+  for (;;) {
+    std::string message;
+    for (const PeerNeed& need : needs) {
+      const std::vector<std::string> missing = missing_peers(need);
+      if (missing.empty()) continue;
+      message += std::string(message.empty() ? "" : "; ") +
+                 (need.endpoint->is_reader() ? "no publisher matched on " : "no subscriber matched on ") +
+                 need.endpoint->topic_name() + " (missing: " + join(missing) + ")";
+    }
+    if (message.empty()) return true;
     if (stop_requested()) return false;
     if (std::chrono::steady_clock::now() >= deadline) {
-      std::string message;
-      for (const Endpoint& e : endpoints) {
-        const std::size_t n = e.matched_count();
-        if (n >= min_matches) continue;
-        const std::vector<std::string> matched = e.matched_peers();
-        std::vector<std::string> missing;
-        for (const auto& peer : e.expected_peers()) {
-          if (std::find(matched.begin(), matched.end(), peer) == matched.end()) missing.push_back(peer);
-        }
-        const char* what = e.is_reader() ? "publisher" : "subscriber";
-        std::string sentence = std::string(node_name) + ": ";
-        if (n == 0) {
-          sentence += std::string("no ") + what + " matched on " + e.topic_name();
-        } else {
-          sentence += "only " + std::to_string(n) + " of " + std::to_string(min_matches) + " " + what + "s matched on " +
-                      e.topic_name() + " (matched: " + join(matched) + ")";
-        }
-        sentence += " after " + seconds_text(timeout) + " (missing: " + (missing.empty() ? "unknown" : join(missing)) +
-                    ").";
-        message += (message.empty() ? "" : " ") + sentence;
-      }
-      throw std::runtime_error(message);
+      throw std::runtime_error(std::string(node_name) + ": peers missing after " + seconds_text(timeout) + ": " +
+                               message);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  return true;
+}
+
+bool wait_for_peers(std::string_view node_name, std::initializer_list<std::reference_wrapper<const Endpoint>> endpoints,
+                    std::chrono::milliseconds timeout) {
+  std::vector<PeerNeed> needs;
+  for (const Endpoint& e : endpoints) needs.push_back({&e, {}, true});
+  return wait_for_peers(node_name, needs, timeout);
 }
 
 }  // namespace fahv::transport

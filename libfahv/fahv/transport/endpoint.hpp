@@ -218,12 +218,22 @@ class Reader final : public Endpoint {
   std::unique_ptr<detail::ReaderCore> core_;
 };
 
-// Waits until every endpoint has at least `min_matches` matched remote
-// endpoints. Returns true when they do, false when stop_requested() became
-// true first; throws std::runtime_error after `timeout`, one sentence per
-// unmatched endpoint, e.g. "controller_node: no publisher matched on
-// rt/fahv/reference after 20 s (missing: reference_node)."
+// Who must be matched on an endpoint before a run starts.
+struct PeerNeed {
+  const Endpoint* endpoint;
+  std::vector<std::string> peers;  ///< nodes that must all be matched (none: nothing needed)
+  bool any_one = false;            ///< instead: at least one match, whoever it is
+};
+
+// The one start-up wait: blocks until every need is met. Returns true when
+// they are, false when stop_requested() became true first; throws
+// std::runtime_error after `timeout` naming, per topic, who is missing, e.g.
+// "controller_node: peers missing after 20 s: no publisher matched on
+// rt/fahv/reference (missing: reference_node)". An any_one need that has no
+// match names the endpoint's expected_peers().
+bool wait_for_peers(std::string_view node_name, const std::vector<PeerNeed>& needs, std::chrono::milliseconds timeout);
+// Every endpoint matched by at least one peer (any_one needs).
 bool wait_for_peers(std::string_view node_name, std::initializer_list<std::reference_wrapper<const Endpoint>> endpoints,
-                    std::chrono::milliseconds timeout, std::size_t min_matches = 1);
+                    std::chrono::milliseconds timeout);
 
 }  // namespace fahv::transport

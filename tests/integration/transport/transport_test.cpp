@@ -297,7 +297,8 @@ TEST(TransportPeers, WaitForPeersNamesTheMissingPublisher) {
     FAIL() << "wait_for_peers should have thrown";
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(),
-                 "controller_node: no publisher matched on rt/fahv/reference after 0.3 s (missing: reference_node).");
+                 "controller_node: peers missing after 0.3 s: no publisher matched on rt/fahv/reference (missing: "
+                 "reference_node)");
   }
 }
 
