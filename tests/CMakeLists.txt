@@ -21,8 +21,15 @@ function(fahv_add_gtest name)
     FAHV_TEST_DATA_DIR="${FAHV_TEST_DATA_DIR}"
     FAHV_BINARY_DIR="${CMAKE_BINARY_DIR}"
     FAHV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set(env "")
+  if(FAHV_SANITIZE)
+    # Debian's libfastrtps 2.9 frees an RTPSReader member with a sized delete
+    # of the wrong size, inside the library, whenever a DDS reader is deleted;
+    # ASan reports it in every test that uses Fast DDS. Only that check is off.
+    set(env ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+  endif()
   gtest_discover_tests(${name}
-    PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT} ${env}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

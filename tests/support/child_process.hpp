@@ -33,24 +33,27 @@ class ChildProcess {
 
   /// Starts argv[0] (a path) with argv. With a `log` path, stdout and stderr
   /// go there (truncated first); without one they are inherited.
-  ChildProcess(std::string name, const std::vector<std::string>& argv, std::filesystem::path log = {})
+  ChildProcess(std::string name, const std::vector<std::string>& argv,
+               std::filesystem::path log = {})
       : name_(std::move(name)), log_(std::move(log)) {
-    if (argv.empty()) throw std::invalid_argument("ChildProcess " + name_ + ": empty command line.");
+    if (argv.empty())
+      throw std::invalid_argument("ChildProcess " + name_ + ": empty command line.");
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     if (!log_.empty()) {
-      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_.c_str(),
+                                       O_WRONLY | O_CREAT | O_TRUNC, 0644);
       posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     }
     const int rc = ::posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) {
       pid_ = -1;
-      throw std::runtime_error("ChildProcess " + name_ + ": cannot start " + argv[0] + ": " + std::strerror(rc) +
-                               ".");
+      throw std::runtime_error("ChildProcess " + name_ + ": cannot start " + argv[0] + ": " +
+                               std::strerror(rc) + ".");
     }
   }
   ~ChildProcess() { kill_and_reap(); }

@@ -36,14 +36,16 @@ class ReferenceWindow {
                             kExitPeer);
       }
       const auto batch = guard.take(
-          reader_, [k] { return "reference for step " + std::to_string(k); }, transport::node::reference);
+          reader_, [k] { return "reference for step " + std::to_string(k); },
+          transport::node::reference);
       if (batch.count() > batch.samples().size()) {
         throw LockstepError(guard.name() + ": a reference batch from reference_node claims " +
                                 std::to_string(batch.count()) + " samples (at most " +
                                 std::to_string(batch.samples().size()) + ")",
                             kExitPeer);
       }
-      for (std::uint32_t i = 0; i < batch.count(); ++i) window_.push_back(from_message(batch.samples()[i]));
+      for (std::uint32_t i = 0; i < batch.count(); ++i)
+        window_.push_back(from_message(batch.samples()[i]));
     }
   }
 
