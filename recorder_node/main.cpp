@@ -20,6 +20,7 @@
 //     killed or crashed) before the final state, or any of them left and no data
 //     came for --grace seconds: exit 3 (kExitPeerLost).
 // Errors (cannot create the file, DDS failure): a sentence on stderr, exit 1.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -35,8 +36,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "fahv/recording/compression.hpp"
 #include "fahv/recording/mcap_writer.hpp"
@@ -94,7 +93,7 @@ struct Stream {
   std::string ros_topic;
   std::string type_name;  // DDS type name
   tr::QosProfile profile = tr::QosProfile::lockstep;
-  bool fahvsim = false;   // stamped fahvsim type (first field builtin_interfaces/Time)
+  bool fahvsim = false;  // stamped fahvsim type (first field builtin_interfaces/Time)
   bool plant_state = false;
   bool clock = false;
   std::string batch_type;  // non-empty: the reader gets batches of this DDS type
@@ -126,7 +125,8 @@ std::optional<std::uint64_t> stamp_ns(const std::vector<std::byte>& d) {
   auto u32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (int i = 0; i < 4; ++i) {
-      const auto b = static_cast<std::uint32_t>(d[at + static_cast<std::size_t>(little ? i : 3 - i)]);
+      const auto b =
+          static_cast<std::uint32_t>(d[at + static_cast<std::size_t>(little ? i : 3 - i)]);
       v |= b << (8 * i);
     }
     return v;
@@ -145,7 +145,8 @@ class Recorder {
         participant_(domain, std::string(tr::node::recorder)),
         discovery_(participant_),
         grace_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(grace_s))),
-        flush_period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(flush_period_s))) {
+        flush_period_(std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(flush_period_s))) {
     participant_.set_peer_callback([this](const tr::PeerEvent& e) {
       if (e.kind == tr::PeerEvent::Kind::dropped && is_lockstep_node(e.name)) {
         std::lock_guard lock(peer_mutex_);
@@ -157,8 +158,8 @@ class Recorder {
     // samples, one message per 64 steps: recording costs the loop a send per
     // batch, not per step); each sample is recorded on the per-step channel.
     for (const tr::TopicInfo& t : tr::topic::all) {
-      add_stream(std::string(t.dds_name), std::string(t.dds_type), t.qos, true, std::string(t.ros_type),
-                 tr::topic::batch_feed_of(t));
+      add_stream(std::string(t.dds_name), std::string(t.dds_type), t.qos, true,
+                 std::string(t.ros_type), tr::topic::batch_feed_of(t));
     }
   }
 
@@ -179,13 +180,14 @@ class Recorder {
       add_stream(dds, type, tr::QosProfile::lockstep, false, tr::ros_type_from_dds(type));
     } else {
       pending_.push_back({dds});
-      std::fprintf(stderr, "recorder_node: waiting for a writer of %s to learn its type.\n", dds.c_str());
+      std::fprintf(stderr, "recorder_node: waiting for a writer of %s to learn its type.\n",
+                   dds.c_str());
     }
   }
 
   int run() {
-    std::fprintf(stderr, "recorder_node: recording %zu topic(s) on DDS domain %d to %s.\n", streams_.size(),
-                 participant_.domain_id(), writer_.path().c_str());
+    std::fprintf(stderr, "recorder_node: recording %zu topic(s) on DDS domain %d to %s.\n",
+                 streams_.size(), participant_.domain_id(), writer_.path().c_str());
     std::deque<Item> batch;
     auto last_flush = Clock::now();
     auto last_data = Clock::now();
@@ -224,12 +226,14 @@ class Recorder {
         continue;
       }
       if (auto dropped = first_dropped()) {
-        reason = "lockstep peer " + *dropped + " was lost (participant dropped) before the final state";
+        reason =
+            "lockstep peer " + *dropped + " was lost (participant dropped) before the final state";
         exit_code = kExitPeerLost;
         break;
       }
       if (any_data && now - last_data >= grace_ && any_lockstep_peer_lost()) {
-        reason = "a lockstep peer left before the final state and no data came for the grace period";
+        reason =
+            "a lockstep peer left before the final state and no data came for the grace period";
         exit_code = kExitPeerLost;
         break;
       }
@@ -243,8 +247,8 @@ class Recorder {
     for (const auto& s : streams_) {
       counts += (counts.empty() ? "" : ", ") + s.ros_topic + " " + std::to_string(s.count);
     }
-    std::fprintf(stderr, "recorder_node: %s; wrote %s (%s).\n", reason.c_str(), writer_.path().c_str(),
-                 counts.c_str());
+    std::fprintf(stderr, "recorder_node: %s; wrote %s (%s).\n", reason.c_str(),
+                 writer_.path().c_str(), counts.c_str());
     return exit_code;
   }
 
@@ -257,13 +261,15 @@ class Recorder {
     if (auto it = schemas_.find(ros_type); it != schemas_.end()) return it->second;
     std::uint16_t id = 0;
     try {
-      id = writer_.add_schema(ros_type, "ros2msg", rec::build_ros2msg_schema(rec::default_idl_dir(), ros_type));
+      id = writer_.add_schema(ros_type, "ros2msg",
+                              rec::build_ros2msg_schema(rec::default_idl_dir(), ros_type));
     } catch (const rec::McapError&) {
       throw;
     } catch (const std::exception& e) {
       // No .msg for this type: a schema without definition (encoding "" as the
       // MCAP spec says for "no schema available").
-      std::fprintf(stderr, "recorder_node: no message definition for %s (%s): recording it without one.\n",
+      std::fprintf(stderr,
+                   "recorder_node: no message definition for %s (%s): recording it without one.\n",
                    ros_type.c_str(), e.what());
       id = writer_.add_schema(ros_type, "", "");
     }
@@ -273,8 +279,9 @@ class Recorder {
 
   // A channel for topic `dds`; its reader subscribes to `dds`, or to `batch`
   // (whose samples are unpacked onto this channel).
-  void add_stream(const std::string& dds, const std::string& type, tr::QosProfile profile, bool fahvsim,
-                  const std::string& ros_type, std::optional<tr::TopicInfo> batch = std::nullopt) {
+  void add_stream(const std::string& dds, const std::string& type, tr::QosProfile profile,
+                  bool fahvsim, const std::string& ros_type,
+                  std::optional<tr::TopicInfo> batch = std::nullopt) {
     Stream s;
     if (batch) s.batch_type = std::string(batch->dds_type);
     s.dds_topic = dds;
@@ -284,16 +291,20 @@ class Recorder {
     s.fahvsim = fahvsim;
     s.plant_state = dds == tr::topic::plant_state.dds_name;
     s.clock = dds == tr::topic::clock.dds_name;
-    s.channel = writer_.add_channel(schema_for(ros_type), s.ros_topic, "cdr",
-                                    {{"offered_qos_profiles", tr::offered_qos_profiles_yaml(profile)}});
+    s.channel =
+        writer_.add_channel(schema_for(ros_type), s.ros_topic, "cdr",
+                            {{"offered_qos_profiles", tr::offered_qos_profiles_yaml(profile)}});
     const std::size_t index = streams_.size();
     streams_.push_back(std::move(s));
     SampleQueue* q = &queue_;
     streams_.back().reader = std::make_unique<tr::RawReader>(
         participant_,
-        batch ? tr::RawReaderOptions{std::string(batch->dds_name), std::string(batch->dds_type), batch->qos, true}
+        batch ? tr::RawReaderOptions{std::string(batch->dds_name), std::string(batch->dds_type),
+                                     batch->qos, true}
               : tr::RawReaderOptions{dds, type, profile, true},
-        [q, index](tr::RawSample&& sample) { q->push(Item{index, std::move(sample)}); });
+        [q, index](tr::RawSample&& sample) {
+          q->push(Item{index, std::move(sample)});
+        });
   }
 
   void resolve_pending() {
@@ -301,7 +312,8 @@ class Recorder {
       if (auto w = discovery_.find(it->dds_topic)) {
         std::fprintf(stderr, "recorder_node: %s has type %s: recording it.\n", w->dds_topic.c_str(),
                      w->type_name.c_str());
-        add_stream(w->dds_topic, w->type_name, w->reliable ? tr::QosProfile::lockstep : tr::QosProfile::best_effort, false,
+        add_stream(w->dds_topic, w->type_name,
+                   w->reliable ? tr::QosProfile::lockstep : tr::QosProfile::best_effort, false,
                    tr::ros_type_from_dds(w->type_name));
         it = pending_.erase(it);
       } else {
@@ -316,7 +328,8 @@ class Recorder {
       write_one(s, item.sample.data, item.sample.reception_ns);
       return;
     }
-    for (const auto& one : tr::split_batch(s.batch_type, item.sample.data)) write_one(s, one, item.sample.reception_ns);
+    for (const auto& one : tr::split_batch(s.batch_type, item.sample.data))
+      write_one(s, one, item.sample.reception_ns);
   }
 
   void write_one(Stream& s, const std::vector<std::byte>& d, std::int64_t reception_ns) {
@@ -324,10 +337,12 @@ class Recorder {
     if (s.fahvsim) t = stamp_ns(d);
     if (t && s.clock) last_clock_ns_ = *t;
     if (!t && last_clock_ns_) t = last_clock_ns_;
-    const std::uint64_t time = t.value_or(static_cast<std::uint64_t>(std::max<std::int64_t>(0, reception_ns)));
+    const std::uint64_t time =
+        t.value_or(static_cast<std::uint64_t>(std::max<std::int64_t>(0, reception_ns)));
     writer_.write(s.channel, ++s.sequence, time, time, d);
     ++s.count;
-    if (s.plant_state && d.size() > 4 + kPlantStatusOffset && static_cast<unsigned>(d[4 + kPlantStatusOffset]) != 0) {
+    if (s.plant_state && d.size() > 4 + kPlantStatusOffset &&
+        static_cast<unsigned>(d[4 + kPlantStatusOffset]) != 0) {
       final_seen_ = true;
     }
   }
@@ -346,7 +361,8 @@ class Recorder {
 
   bool any_lockstep_peer_lost() const {
     const auto lost = participant_.lost_peers();
-    return std::any_of(lost.begin(), lost.end(), [](const std::string& n) { return is_lockstep_node(n); });
+    return std::any_of(lost.begin(), lost.end(),
+                       [](const std::string& n) { return is_lockstep_node(n); });
   }
 
   rec::McapWriter writer_;  // destroyed last: closes the file even after an exception
@@ -367,7 +383,8 @@ class Recorder {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"recorder_node: records every fahvsim topic (and --topic ones) to MCAP (ros2 profile)"};
+  CLI::App app{
+      "recorder_node: records every fahvsim topic (and --topic ones) to MCAP (ros2 profile)"};
   int domain = 0;
   std::string out;
   std::vector<std::string> topics;
@@ -378,12 +395,17 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--out", out, "MCAP file to write")->required();
   app.add_option("--topic", topics,
-                 "extra topic to record, DDS (rt/...) or ROS (/...) name, optionally NAME=TYPE; without a type "
+                 "extra topic to record, DDS (rt/...) or ROS (/...) name, optionally NAME=TYPE; "
+                 "without a type "
                  "it is learned from the first discovered writer");
-  app.add_option("--compression", compression, "chunk compression")->check(CLI::IsMember({"zstd", "lz4", "none"}));
-  app.add_option("--grace", grace_s, "seconds without data after the final state (or after a peer left) before "
-                                     "finishing")->check(CLI::PositiveNumber);
-  app.add_option("--flush-period", flush_period_s, "write the open chunk at least this often (wall seconds)")
+  app.add_option("--compression", compression, "chunk compression")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}));
+  app.add_option("--grace", grace_s,
+                 "seconds without data after the final state (or after a peer left) before "
+                 "finishing")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--flush-period", flush_period_s,
+                 "write the open chunk at least this often (wall seconds)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--overwrite", overwrite, "replace an existing output file");
   CLI11_PARSE(app, argc, argv);

@@ -8,13 +8,12 @@
 // Exit codes: 0 success (or fresh), 1 not fresh, 2 synthesis or configuration
 // failure. On a failed synthesis an existing file at --out is removed, so a
 // stale gains file is never mistaken for the new result.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "fahv/config/yaml_reader.hpp"
 #include "fahv/synthesis/pipeline.hpp"
@@ -30,11 +29,13 @@ int main(int argc, char** argv) {
   app.add_option("--vehicle", vehicle, "vehicle file (fahvsim.vehicle/1)")->capture_default_str();
   app.add_option("--design", design, "design file (fahvsim.design/1)")->capture_default_str();
   auto* out_opt = app.add_option("--out", out, "gains file to write (atomically)");
-  auto* fresh_opt = app.add_option("--check-fresh", check_fresh,
-                                   "exit 0 if this gains file matches the current inputs, 1 if not");
+  auto* fresh_opt =
+      app.add_option("--check-fresh", check_fresh,
+                     "exit 0 if this gains file matches the current inputs, 1 if not");
   app.add_option("--h", h, "trim altitude, ft (overrides the design file)");
   app.add_option("--V", V, "trim speed, ft/s (overrides the design file)");
-  app.add_option("--gamma-deg", gamma_deg, "trim flight-path angle, deg (overrides the design file)");
+  app.add_option("--gamma-deg", gamma_deg,
+                 "trim flight-path angle, deg (overrides the design file)");
   app.add_flag("--quiet", quiet, "print only errors");
   out_opt->excludes(fresh_opt);
   CLI11_PARSE(app, argc, argv);

@@ -30,13 +30,15 @@ constexpr std::uint8_t kQuit = 2;  // PlantState.status "aborted" ends the echo
 std::string self_executable() {
   char buf[4096];
   const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw std::runtime_error("bench_dds_roundtrip: cannot read /proc/self/exe to start the echo process.");
+  if (n <= 0)
+    throw std::runtime_error(
+        "bench_dds_roundtrip: cannot read /proc/self/exe to start the echo process.");
   return std::string(buf, static_cast<std::size_t>(n));
 }
 
 // Sends ping `step` and waits for its pong (stale pongs are skipped).
-bool round_trip(ft::Writer<PlantState>& ping_writer, ft::Reader<Control>& pong_reader, PlantState& ping, Control& pong,
-                std::uint64_t step, Clock::duration timeout) {
+bool round_trip(ft::Writer<PlantState>& ping_writer, ft::Reader<Control>& pong_reader,
+                PlantState& ping, Control& pong, std::uint64_t step, Clock::duration timeout) {
   ping.step(step);
   ping_writer.publish(ping);
   const auto deadline = Clock::now() + timeout;
@@ -64,7 +66,8 @@ int run_roundtrip_echo(int domain) {
       pong.stamp(ping.stamp());
       pong_writer.publish(pong);
     }
-    std::fprintf(stderr, "bench_dds_roundtrip echo: no ping on %s for 10 s; exiting.\n", std::string(kPingTopic).c_str());
+    std::fprintf(stderr, "bench_dds_roundtrip echo: no ping on %s for 10 s; exiting.\n",
+                 std::string(kPingTopic).c_str());
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dds_roundtrip echo: %s\n", e.what());
@@ -73,12 +76,14 @@ int run_roundtrip_echo(int domain) {
 }
 
 int maybe_run_roundtrip_echo(int argc, char** argv) {
-  if (argc == 3 && std::strcmp(argv[1], kEchoFlag) == 0) return run_roundtrip_echo(std::atoi(argv[2]));
+  if (argc == 3 && std::strcmp(argv[1], kEchoFlag) == 0)
+    return run_roundtrip_echo(std::atoi(argv[2]));
   return -1;
 }
 
 RoundtripResult measure_raw_roundtrip(const RoundtripOptions& options) {
-  if (options.count <= 0) throw std::invalid_argument("bench_dds_roundtrip: the round-trip count must be positive.");
+  if (options.count <= 0)
+    throw std::invalid_argument("bench_dds_roundtrip: the round-trip count must be positive.");
   ft::Participant participant(options.domain, "bench_ping_node");
   ft::Writer<PlantState> ping_writer(participant, kPingTopic, ft::QosProfile::lockstep);
   ft::Reader<Control> pong_reader(participant, kPongTopic, ft::QosProfile::lockstep);
@@ -86,8 +91,10 @@ RoundtripResult measure_raw_roundtrip(const RoundtripOptions& options) {
   pong_reader.set_expected_peers({"bench_echo_node"});
 
   // The echo process; SIGKILLed and reaped if still running when this goes.
-  const std::string echo_exe = options.echo_executable.empty() ? self_executable() : options.echo_executable;
-  fahv::testing::ChildProcess echo("roundtrip_echo", {echo_exe, kEchoFlag, std::to_string(options.domain)});
+  const std::string echo_exe =
+      options.echo_executable.empty() ? self_executable() : options.echo_executable;
+  fahv::testing::ChildProcess echo("roundtrip_echo",
+                                   {echo_exe, kEchoFlag, std::to_string(options.domain)});
   ft::wait_for_peers("bench_ping_node", {ping_writer, pong_reader},
                      std::chrono::milliseconds(static_cast<long>(options.match_timeout_s * 1000)));
 
@@ -98,15 +105,18 @@ RoundtripResult measure_raw_roundtrip(const RoundtripOptions& options) {
   // reader that has not matched yet misses a sample, so retry until one answer.
   bool answered = false;
   for (int attempt = 0; attempt < 100 && !answered; ++attempt) {
-    answered = round_trip(ping_writer, pong_reader, ping, pong, ++step, std::chrono::milliseconds(100));
+    answered =
+        round_trip(ping_writer, pong_reader, ping, pong, ++step, std::chrono::milliseconds(100));
   }
   if (!answered) {
-    throw std::runtime_error("bench_dds_roundtrip: the echo process matched but never answered on " +
-                             std::string(kPongTopic) + ".");
+    throw std::runtime_error(
+        "bench_dds_roundtrip: the echo process matched but never answered on " +
+        std::string(kPongTopic) + ".");
   }
   for (int i = 0; i < options.warmup; ++i) {
     if (!round_trip(ping_writer, pong_reader, ping, pong, ++step, std::chrono::seconds(5))) {
-      throw std::runtime_error("bench_dds_roundtrip: no pong within 5 s during warm-up (step " + std::to_string(step) + ").");
+      throw std::runtime_error("bench_dds_roundtrip: no pong within 5 s during warm-up (step " +
+                               std::to_string(step) + ").");
     }
   }
 
@@ -115,11 +125,12 @@ RoundtripResult measure_raw_roundtrip(const RoundtripOptions& options) {
   for (int i = 0; i < options.count; ++i) {
     const auto t0 = Clock::now();
     if (!round_trip(ping_writer, pong_reader, ping, pong, ++step, std::chrono::seconds(5))) {
-      throw std::runtime_error("bench_dds_roundtrip: no pong on " + std::string(kPongTopic) + " within 5 s for step " +
-                               std::to_string(step) + " (round trip " + std::to_string(i) + " of " +
-                               std::to_string(options.count) + ").");
+      throw std::runtime_error("bench_dds_roundtrip: no pong on " + std::string(kPongTopic) +
+                               " within 5 s for step " + std::to_string(step) + " (round trip " +
+                               std::to_string(i) + " of " + std::to_string(options.count) + ").");
     }
-    rtt_us[static_cast<std::size_t>(i)] = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    rtt_us[static_cast<std::size_t>(i)] =
+        std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   }
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
@@ -129,7 +140,8 @@ RoundtripResult measure_raw_roundtrip(const RoundtripOptions& options) {
 
   std::sort(rtt_us.begin(), rtt_us.end());
   auto quantile = [&](double q) {
-    return rtt_us[std::min(rtt_us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(rtt_us.size())))];
+    return rtt_us[std::min(rtt_us.size() - 1,
+                           static_cast<std::size_t>(q * static_cast<double>(rtt_us.size())))];
   };
   RoundtripResult r;
   r.count = options.count;

@@ -15,16 +15,16 @@ namespace fahv::bench {
 
 struct RoundtripOptions {
   int domain = 90;
-  int count = 20000;   // measured round trips
-  int warmup = 500;    // round trips before measuring
+  int count = 20000;            // measured round trips
+  int warmup = 500;             // round trips before measuring
   std::string echo_executable;  // empty: this program (/proc/self/exe)
   double match_timeout_s = 20.0;
 };
 
 struct RoundtripResult {
   int count = 0;
-  double seconds = 0;     // wall time of the measured round trips
-  double rate_hz = 0;     // round trips per second
+  double seconds = 0;  // wall time of the measured round trips
+  double rate_hz = 0;  // round trips per second
   double median_us = 0;
   double p99_us = 0;
   double max_us = 0;

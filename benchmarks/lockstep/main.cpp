@@ -6,19 +6,17 @@
 //   bench_lockstep [--horizon S] [--repeat N] [--domain D]
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
-#include "distributed_flight.hpp"
 #include "dds_roundtrip.hpp"
+#include "distributed_flight.hpp"
 #include "fahv/loop/inprocess_runner.hpp"
 #include "fahv/model/vehicle_params.hpp"
-
 
 int main(int argc, char** argv) {
   if (int rc = fahv::bench::maybe_run_roundtrip_echo(argc, argv); rc >= 0) return rc;
@@ -33,14 +31,16 @@ int main(int argc, char** argv) {
   app.add_option("--config", config, "run configuration");
   CLI11_PARSE(app, argc, argv);
   try {
-    const auto dir = std::filesystem::temp_directory_path() / ("fahv_bench_lockstep_" + std::to_string(getpid()));
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("fahv_bench_lockstep_" + std::to_string(getpid()));
     std::filesystem::create_directories(dir);
     const std::string gains = (dir / "gains.yaml").string();
-    const std::string synth = fahv::bench::node_binary("synthesis_tool") + " --quiet --out " + gains;
+    const std::string synth =
+        fahv::bench::node_binary("synthesis_tool") + " --quiet --out " + gains;
     if (std::system(synth.c_str()) != 0) throw std::runtime_error("synthesis failed: " + synth);
 
-    const auto rc = fahv::loop::load_run_config(config, {.reference_case = {}, .controller = {},
-                                                         .horizon_s = horizon});
+    const auto rc = fahv::loop::load_run_config(
+        config, {.reference_case = {}, .controller = {}, .horizon_s = horizon});
     const auto nominal = fahv::model::load_vehicle_params(rc.vehicle_file);
     const auto g = fahv::synthesis::read_gains(gains);
     const int steps = static_cast<int>(rc.loop.num_steps());
@@ -52,12 +52,15 @@ int main(int argc, char** argv) {
       ro.count = steps;
       raw.push_back(fahv::bench::measure_raw_roundtrip(ro).rate_hz);
       dist.push_back(fahv::bench::fly(
-          {.dir = dir, .gains = gains, .config = config, .domain = domain, .horizon_s = horizon}, i));
+          {.dir = dir, .gains = gains, .config = config, .domain = domain, .horizon_s = horizon},
+          i));
       inproc.push_back(fahv::loop::run_inprocess(rc, nominal, g).steps_per_second);
       ratio.push_back(dist.back() / raw.back());
-      std::printf("run %d: raw round trip %8.0f /s   distributed %8.0f steps/s (%5.1f %% of raw)   in-process %8.0f "
-                  "steps/s\n",
-                  i + 1, raw.back(), dist.back(), 100.0 * ratio.back(), inproc.back());
+      std::printf(
+          "run %d: raw round trip %8.0f /s   distributed %8.0f steps/s (%5.1f %% of raw)   "
+          "in-process %8.0f "
+          "steps/s\n",
+          i + 1, raw.back(), dist.back(), 100.0 * ratio.back(), inproc.back());
     }
     using fahv::bench::median;
     const double r = median(raw), d = median(dist), p = median(inproc);
@@ -70,9 +73,11 @@ int main(int argc, char** argv) {
     // The machine's speed drifts between runs (shared host), so each run's
     // distributed figure is compared with the raw round trip measured just
     // before it; the ratio of the two medians is shown as well.
-    std::printf("  distributed / raw, median of the per-run ratios:        %9.1f %%  (target >= 70 %%)\n",
-                100.0 * median(ratio));
-    std::printf("  median distributed / median raw:                        %9.1f %%\n", 100.0 * d / r);
+    std::printf(
+        "  distributed / raw, median of the per-run ratios:        %9.1f %%  (target >= 70 %%)\n",
+        100.0 * median(ratio));
+    std::printf("  median distributed / median raw:                        %9.1f %%\n",
+                100.0 * d / r);
     std::filesystem::remove_all(dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_lockstep: %s\n", e.what());

@@ -31,8 +31,15 @@ std::vector<std::byte> plant_state(std::uint64_t k) {
   put<std::uint32_t>(b, static_cast<std::uint32_t>((k % 100) * 10'000'000));
   put<std::uint64_t>(b, k);
   put<double>(b, t);
-  const double x[9] = {85000 + 10 * std::sin(t), 7702 + std::cos(t), 0.03 + 1e-3 * std::sin(3 * t), 0.03, 1e-4 * t,
-                       0.1 * std::sin(20 * t), 2 * std::cos(20 * t), 0.05 * std::sin(30 * t), 1.5 * std::cos(30 * t)};
+  const double x[9] = {85000 + 10 * std::sin(t),
+                       7702 + std::cos(t),
+                       0.03 + 1e-3 * std::sin(3 * t),
+                       0.03,
+                       1e-4 * t,
+                       0.1 * std::sin(20 * t),
+                       2 * std::cos(20 * t),
+                       0.05 * std::sin(30 * t),
+                       1.5 * std::cos(30 * t)};
   for (double v : x) put<double>(b, v);
   put<double>(b, x[1]);
   put<double>(b, x[0]);
@@ -52,19 +59,23 @@ int main(int argc, char** argv) {
   std::vector<std::vector<std::byte>> msgs;
   msgs.reserve(1000);
   for (std::uint64_t k = 0; k < 1000; ++k) msgs.push_back(plant_state(k));
-  std::printf("%llu PlantState messages of %zu bytes, 256 KiB chunks\n", static_cast<unsigned long long>(n), msgs[0].size());
-  std::printf("%-6s %14s %12s %12s %14s\n", "comp", "write msg/s", "write MB/s", "file MB", "read msg/s");
+  std::printf("%llu PlantState messages of %zu bytes, 256 KiB chunks\n",
+              static_cast<unsigned long long>(n), msgs[0].size());
+  std::printf("%-6s %14s %12s %12s %14s\n", "comp", "write msg/s", "write MB/s", "file MB",
+              "read msg/s");
   const std::string schema = build_ros2msg_schema(default_idl_dir(), "fahv_msgs/msg/PlantState");
   for (Compression c : {Compression::zstd, Compression::lz4, Compression::none}) {
-    const auto file = dir / ("bench_mcap_writer_" + std::string(c == Compression::none ? "none" : compression_name(c)) + ".mcap");
+    const auto file =
+        dir / ("bench_mcap_writer_" +
+               std::string(c == Compression::none ? "none" : compression_name(c)) + ".mcap");
     McapWriterOptions opt;
     opt.compression = c;
     opt.overwrite = true;
     const auto t0 = clock::now();
     {
       McapWriter w(file, opt);
-      const auto ch = w.add_channel(w.add_schema("fahv_msgs/msg/PlantState", "ros2msg", schema), "/fahv/plant/state", "cdr",
-                                    {{"offered_qos_profiles", ""}});
+      const auto ch = w.add_channel(w.add_schema("fahv_msgs/msg/PlantState", "ros2msg", schema),
+                                    "/fahv/plant/state", "cdr", {{"offered_qos_profiles", ""}});
       for (std::uint64_t k = 0; k < n; ++k) {
         auto& m = msgs[k % msgs.size()];
         std::memcpy(m.data() + 12, &k, sizeof k);  // step changes every message
@@ -78,8 +89,10 @@ int main(int argc, char** argv) {
     McapReader(file).for_each_message([&](const MessageView&) { ++count; });
     const double rsec = std::chrono::duration<double>(clock::now() - t1).count();
     const double payload_mb = static_cast<double>(n * msgs[0].size()) / 1e6;
-    std::printf("%-6s %14.0f %12.1f %12.2f %14.0f%s\n", c == Compression::none ? "none" : std::string(compression_name(c)).c_str(),
-                static_cast<double>(n) / wsec, payload_mb / wsec, static_cast<double>(std::filesystem::file_size(file)) / 1e6,
+    std::printf("%-6s %14.0f %12.1f %12.2f %14.0f%s\n",
+                c == Compression::none ? "none" : std::string(compression_name(c)).c_str(),
+                static_cast<double>(n) / wsec, payload_mb / wsec,
+                static_cast<double>(std::filesystem::file_size(file)) / 1e6,
                 static_cast<double>(count) / rsec, count == n ? "" : "  READ MISMATCH");
     std::filesystem::remove(file);
   }

@@ -39,37 +39,52 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--horizon") horizon = std::stod(next());
-    else if (a == "--rounds") rounds = std::stoi(next());
-    else if (a == "--domain") domain = std::stoi(next());
-    else if (a == "--keep") keep = next();
+    if (a == "--horizon")
+      horizon = std::stod(next());
+    else if (a == "--rounds")
+      rounds = std::stoi(next());
+    else if (a == "--domain")
+      domain = std::stoi(next());
+    else if (a == "--keep")
+      keep = next();
     else {
-      std::fprintf(stderr, "usage: bench_recorder_overhead [--horizon S] [--rounds N] [--domain D] [--keep DIR]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_recorder_overhead [--horizon S] [--rounds N] [--domain D] [--keep DIR]\n");
       return 2;
     }
   }
   try {
-    const fs::path dir = keep.empty() ? fs::temp_directory_path() / ("fahv_bench_recorder_" + std::to_string(::getpid()))
+    const fs::path dir = keep.empty() ? fs::temp_directory_path() /
+                                            ("fahv_bench_recorder_" + std::to_string(::getpid()))
                                       : fs::path(keep);
     fs::create_directories(dir);
     const fs::path gains = dir / "gains.yaml";
     {
-      ChildProcess synth("synthesis_tool", {node_binary("synthesis_tool"), "--out", gains.string(), "--quiet"},
+      ChildProcess synth("synthesis_tool",
+                         {node_binary("synthesis_tool"), "--out", gains.string(), "--quiet"},
                          dir / "synthesis.log");
       const auto code = synth.wait_for(std::chrono::minutes(5));
-      if (!code || *code != 0) throw std::runtime_error("synthesis_tool failed; log: " + (dir / "synthesis.log").string());
+      if (!code || *code != 0)
+        throw std::runtime_error("synthesis_tool failed; log: " + (dir / "synthesis.log").string());
     }
-    std::printf("bench_recorder_overhead: horizon %.3g s, %d round(s), DDS domain %d, folder %s\n", horizon, rounds,
-                domain, dir.c_str());
+    std::printf("bench_recorder_overhead: horizon %.3g s, %d round(s), DDS domain %d, folder %s\n",
+                horizon, rounds, domain, dir.c_str());
     std::vector<double> without, with;
     for (int r = 0; r < rounds; ++r) {
       // Alternate which goes first, so drift in machine load hits both.
       for (int j = 0; j < 2; ++j) {
         const bool record = (r + j) % 2 == 1;
-        const double sps =
-            fahv::bench::fly({.dir = dir, .gains = gains, .config = {}, .domain = domain, .horizon_s = horizon, .record = record}, r);
+        const double sps = fahv::bench::fly({.dir = dir,
+                                             .gains = gains,
+                                             .config = {},
+                                             .domain = domain,
+                                             .horizon_s = horizon,
+                                             .record = record},
+                                            r);
         (record ? with : without).push_back(sps);
-        std::printf("  round %d %-14s %10.1f steps/s\n", r, record ? "with recorder" : "without", sps);
+        std::printf("  round %d %-14s %10.1f steps/s\n", r, record ? "with recorder" : "without",
+                    sps);
         std::fflush(stdout);
       }
     }
@@ -81,9 +96,10 @@ int main(int argc, char** argv) {
     const double mp = median(paired);
     std::printf("median steps/s without recorder %10.1f\n", m0);
     std::printf("median steps/s with recorder    %10.1f\n", m1);
-    std::printf("ratio of the medians             %10.3f  (overhead %.1f %%)\n", m1 / m0, 100.0 * (1.0 - m1 / m0));
-    std::printf("median of the per-round ratios   %10.3f  (overhead %.1f %%, target <= 10 %%)\n", mp,
-                100.0 * (1.0 - mp));
+    std::printf("ratio of the medians             %10.3f  (overhead %.1f %%)\n", m1 / m0,
+                100.0 * (1.0 - m1 / m0));
+    std::printf("median of the per-round ratios   %10.3f  (overhead %.1f %%, target <= 10 %%)\n",
+                mp, 100.0 * (1.0 - mp));
     if (keep.empty()) fs::remove_all(dir);
     return 0;
   } catch (const std::exception& e) {

@@ -26,8 +26,10 @@ int main(int argc, char** argv) {
     for (const auto& [k, v] : r.timings_s) stage_sum[k] += v;
   }
   std::sort(wall.begin(), wall.end());
-  std::printf("bench_synthesis: %d runs, wall time per synthesis: min %.4f s, median %.4f s, max %.4f s (target < 2 s)\n",
-              reps, wall.front(), wall[wall.size() / 2], wall.back());
+  std::printf(
+      "bench_synthesis: %d runs, wall time per synthesis: min %.4f s, median %.4f s, max %.4f s "
+      "(target < 2 s)\n",
+      reps, wall.front(), wall[wall.size() / 2], wall.back());
   std::printf("  mean per stage:");
   for (const auto& [k, v] : stage_sum) std::printf(" %s %.4f s;", k.c_str(), v / reps);
   std::printf("\n");

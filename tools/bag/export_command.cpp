@@ -26,7 +26,8 @@ std::string csv_name(const std::string& topic) {
 }
 
 std::string csv_field(const std::string& v) {
-  if (v.find_first_of(",\"\n\r") == std::string::npos && (v.empty() || (v.front() != ' ' && v.back() != ' ')))
+  if (v.find_first_of(",\"\n\r") == std::string::npos &&
+      (v.empty() || (v.front() != ' ' && v.back() != ' ')))
     return v;
   std::string q = "\"";
   for (char c : v) {
@@ -63,14 +64,17 @@ int run_export(const std::filesystem::path& file, const std::filesystem::path& d
   const std::set<std::string> wanted(topics.begin(), topics.end());
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("Cannot create the CSV folder '" + dir.string() + "': " + ec.message() + ".");
+  if (ec)
+    throw std::runtime_error("Cannot create the CSV folder '" + dir.string() +
+                             "': " + ec.message() + ".");
 
   std::map<std::string, std::unique_ptr<TopicOut>> by_topic;
   std::map<std::uint16_t, TopicOut*> by_channel;
   for (const auto& [id, ch] : s.channels) {
     if (!wanted.empty() && !wanted.count(ch.topic)) continue;
     const auto sit = s.schemas.find(ch.schema_id);
-    if (sit == s.schemas.end() || sit->second.encoding != "ros2msg" || ch.message_encoding != "cdr") {
+    if (sit == s.schemas.end() || sit->second.encoding != "ros2msg" ||
+        ch.message_encoding != "cdr") {
       out << "skipping topic " << ch.topic << " of '" << file.string()
           << "': only ros2msg schemas with cdr messages are exported.\n";
       continue;
@@ -81,13 +85,15 @@ int run_export(const std::filesystem::path& file, const std::filesystem::path& d
       slot->topic = ch.topic;
       slot->path = dir / csv_name(ch.topic);
       try {
-        slot->flattener = std::make_unique<CdrFlattener>(parse_ros2msg_schema(sit->second.name, sit->second.data));
+        slot->flattener = std::make_unique<CdrFlattener>(
+            parse_ros2msg_schema(sit->second.name, sit->second.data));
       } catch (const std::exception& e) {
-        throw std::runtime_error("Cannot parse the schema '" + sit->second.name + "' of topic " + ch.topic + " in '" +
-                                 file.string() + "': " + e.what());
+        throw std::runtime_error("Cannot parse the schema '" + sit->second.name + "' of topic " +
+                                 ch.topic + " in '" + file.string() + "': " + e.what());
       }
       slot->file.open(slot->path, std::ios::binary | std::ios::trunc);
-      if (!slot->file) throw std::runtime_error("Cannot create the CSV file '" + slot->path.string() + "'.");
+      if (!slot->file)
+        throw std::runtime_error("Cannot create the CSV file '" + slot->path.string() + "'.");
       slot->file << "log_time [s]";
       for (const auto& c : slot->flattener->columns()) slot->file << ',' << csv_field(c.header());
       slot->file << '\n';
@@ -95,7 +101,8 @@ int run_export(const std::filesystem::path& file, const std::filesystem::path& d
     by_channel[id] = slot.get();
   }
   for (const auto& t : wanted)
-    if (!by_topic.count(t)) throw std::runtime_error("The recording '" + file.string() + "' has no topic " + t + ".");
+    if (!by_topic.count(t))
+      throw std::runtime_error("The recording '" + file.string() + "' has no topic " + t + ".");
 
   std::vector<FieldValue> values;
   std::string line;
@@ -106,14 +113,15 @@ int run_export(const std::filesystem::path& file, const std::filesystem::path& d
     try {
       t.flattener->decode(m.data, values);
     } catch (const std::exception& e) {
-      throw std::runtime_error("Cannot decode message " + std::to_string(t.rows + 1) + " (sequence " +
-                               std::to_string(m.sequence) + ") of topic " + t.topic + " in '" + file.string() +
-                               "': " + e.what());
+      throw std::runtime_error("Cannot decode message " + std::to_string(t.rows + 1) +
+                               " (sequence " + std::to_string(m.sequence) + ") of topic " +
+                               t.topic + " in '" + file.string() + "': " + e.what());
     }
     line = log_seconds(m.log_time);
     for (const auto& v : values) {
       line += ',';
-      line += std::holds_alternative<std::string>(v) ? csv_field(std::get<std::string>(v)) : format_value(v);
+      line += std::holds_alternative<std::string>(v) ? csv_field(std::get<std::string>(v))
+                                                     : format_value(v);
     }
     line += '\n';
     t.file << line;
@@ -122,8 +130,8 @@ int run_export(const std::filesystem::path& file, const std::filesystem::path& d
   for (auto& [topic, t] : by_topic) {
     t->file.close();
     if (!t->file) throw std::runtime_error("Cannot write the CSV file '" + t->path.string() + "'.");
-    out << topic << " -> " << t->path.string() << " (" << t->rows << " rows, " << t->flattener->columns().size() + 1
-        << " columns)\n";
+    out << topic << " -> " << t->path.string() << " (" << t->rows << " rows, "
+        << t->flattener->columns().size() + 1 << " columns)\n";
   }
   return 0;
 }

@@ -11,7 +11,8 @@ namespace {
 
 std::string seconds(std::uint64_t ns) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%llu.%09llu s", static_cast<unsigned long long>(ns / 1000000000ULL),
+  std::snprintf(buf, sizeof buf, "%llu.%09llu s",
+                static_cast<unsigned long long>(ns / 1000000000ULL),
                 static_cast<unsigned long long>(ns % 1000000000ULL));
   return buf;
 }
@@ -40,25 +41,36 @@ int run_info(const std::filesystem::path& file, bool force_recovery, std::ostrea
   out << std::left;
   out << w << "Files:" << file.string() << '\n';
   out << w << "Bag size:" << human_size(s.file_size) << '\n';
-  out << w << "Storage id:" << "mcap" << '\n';
+  out << w << "Storage id:"
+      << "mcap" << '\n';
   out << w << "Profile:" << s.profile << '\n';
   out << w << "Library:" << s.library << '\n';
   switch (s.source) {
-    case SummarySource::summary: out << w << "Read from:" << "summary section (file closed properly)\n"; break;
-    case SummarySource::scan: out << w << "Read from:" << "scan of the data section (" << s.recovery_reason << ")\n"; break;
+    case SummarySource::summary:
+      out << w << "Read from:"
+          << "summary section (file closed properly)\n";
+      break;
+    case SummarySource::scan:
+      out << w << "Read from:"
+          << "scan of the data section (" << s.recovery_reason << ")\n";
+      break;
     case SummarySource::recovery:
-      out << w << "Read from:" << "RECOVERY scan (" << s.recovery_reason << "); " << s.readable_bytes << " of "
+      out << w << "Read from:"
+          << "RECOVERY scan (" << s.recovery_reason << "); " << s.readable_bytes << " of "
           << s.file_size << " bytes readable\n";
       break;
   }
   const std::uint64_t duration = st.message_count ? st.message_end_time - st.message_start_time : 0;
   out << w << "Duration:" << seconds(duration) << '\n';
-  out << w << "Start:" << seconds(st.message_start_time) << " (log_time " << st.message_start_time << " ns)\n";
-  out << w << "End:" << seconds(st.message_end_time) << " (log_time " << st.message_end_time << " ns)\n";
+  out << w << "Start:" << seconds(st.message_start_time) << " (log_time " << st.message_start_time
+      << " ns)\n";
+  out << w << "End:" << seconds(st.message_end_time) << " (log_time " << st.message_end_time
+      << " ns)\n";
   out << w << "Messages:" << st.message_count << '\n';
   std::string comp;
   for (const auto& [name, n] : s.chunk_compressions)
-    comp += (comp.empty() ? "" : ", ") + (name.empty() ? std::string("none") : name) + ": " + std::to_string(n);
+    comp += (comp.empty() ? "" : ", ") + (name.empty() ? std::string("none") : name) + ": " +
+            std::to_string(n);
   out << w << "Chunks:" << st.chunk_count << (comp.empty() ? "" : " (" + comp + ")") << '\n';
   out << w << "Topic information:";
   bool first = true;
@@ -67,7 +79,8 @@ int run_info(const std::filesystem::path& file, bool force_recovery, std::ostrea
     const auto cit = st.channel_message_counts.find(id);
     if (!first) out << std::setw(19) << "";
     first = false;
-    out << "Topic: " << ch.topic << " | Type: " << (sit != s.schemas.end() ? sit->second.name : "(none)")
+    out << "Topic: " << ch.topic
+        << " | Type: " << (sit != s.schemas.end() ? sit->second.name : "(none)")
         << " | Count: " << (cit != st.channel_message_counts.end() ? cit->second : 0)
         << " | Serialization Format: " << ch.message_encoding << '\n';
   }

@@ -2,7 +2,6 @@
 //   fahv_bag info RUN.mcap [--recover]
 //   fahv_bag export RUN.mcap --csv DIR [--topic /fahv/plant/state ...] [--recover]
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "commands.hpp"
@@ -13,7 +12,8 @@ int main(int argc, char** argv) {
 
   std::string info_file;
   bool info_recover = false;
-  auto* info = app.add_subcommand("info", "Print topics, types, message counts, duration and chunks of a recording");
+  auto* info = app.add_subcommand(
+      "info", "Print topics, types, message counts, duration and chunks of a recording");
   info->add_option("file", info_file, "MCAP file")->required();
   info->add_flag("--recover", info_recover, "Ignore the summary and scan the data section");
 
@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   std::string csv_dir;
   std::vector<std::string> topics;
   bool export_recover = false;
-  auto* exp = app.add_subcommand("export", "Export every topic of a recording to CSV, one file per topic");
+  auto* exp =
+      app.add_subcommand("export", "Export every topic of a recording to CSV, one file per topic");
   exp->add_option("file", export_file, "MCAP file")->required();
   exp->add_option("--csv", csv_dir, "Output folder (created if missing)")->required();
   exp->add_option("--topic", topics, "Export only this topic (repeatable)");

@@ -1,11 +1,10 @@
 // fahv_inprocess: the whole closed loop (plant, reference, controller) in one
 // process with the same library code as the nodes and no DDS. Fast path for
 // batch studies; reference for the distributed-equals-in-process check.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "fahv/loop/inprocess_runner.hpp"
 #include "fahv/model/vehicle_params.hpp"
@@ -20,7 +19,9 @@ int main(int argc, char** argv) {
   double horizon = 0.0;
   bool quiet = false;
   app.add_option("--config", config_file, "run configuration (YAML)")->check(CLI::ExistingFile);
-  app.add_option("--gains", gains_file, "gains file from synthesis_tool")->required()->check(CLI::ExistingFile);
+  app.add_option("--gains", gains_file, "gains file from synthesis_tool")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--case", case_name, "case1 | case2 (default: from the configuration)");
   app.add_option("--controller", controller, "controller name (default: from the configuration)");
   app.add_option("--horizon", horizon, "horizon, s (default: from the configuration)");
@@ -39,7 +40,8 @@ int main(int argc, char** argv) {
     fahv::loop::InProcessOptions opt;
     if (!trace_file.empty()) opt.trace_file = trace_file;
     if (!quiet) {
-      opt.on_progress = [&](const fahv::loop::StateSample& x, const fahv::loop::SummaryAccumulator& a) {
+      opt.on_progress = [&](const fahv::loop::StateSample& x,
+                            const fahv::loop::SummaryAccumulator& a) {
         std::fprintf(stderr, "  t = %7.1f / %.0f s   e_V = %+9.4f ft/s   e_h = %+9.3f ft\n", x.t,
                      config.loop.horizon_s, a.last_e_V(), a.last_e_h());
       };

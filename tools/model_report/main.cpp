@@ -1,12 +1,11 @@
 // fahv_model_report: prints the FAHV model (Eq. 1) at the paper's Table 1 point
 // or at a point given on the command line: forces, moments, the state
 // derivative and, on request, the exact Jacobians A and B.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "fahv/model/vehicle_model.hpp"
 
@@ -57,16 +56,19 @@ void print_point(const fahv::model::VehicleParams& p, const std::string& title,
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Print the FAHV model (Hu et al. 2012, Eq. 1) at the Table 1 point and at a given point"};
+  CLI::App app{
+      "Print the FAHV model (Hu et al. 2012, Eq. 1) at the Table 1 point and at a given point"};
   std::string vehicle_file = FAHV_DEFAULT_VEHICLE;
   bool jacobians = false;
   bool have_point = false;
   double h = 85000.0, V = 7702.0808, alpha_deg = 1.5153, theta_deg = 1.5153, Q_deg_s = 0.0;
   double Phi = 0.2514, delta_e_deg = 11.4635;
   double eta1 = std::nan(""), eta2 = std::nan("");  // NaN: the static deflection N_i/omega_i^2
-  app.add_option("--vehicle", vehicle_file, "vehicle parameter file (YAML)")->check(CLI::ExistingFile);
+  app.add_option("--vehicle", vehicle_file, "vehicle parameter file (YAML)")
+      ->check(CLI::ExistingFile);
   app.add_flag("--jacobians", jacobians, "also print the exact Jacobians A and B");
-  auto* pt = app.add_flag("--point", have_point, "also evaluate at the point given by the options below");
+  auto* pt =
+      app.add_flag("--point", have_point, "also evaluate at the point given by the options below");
   app.add_option("--h", h, "altitude, ft")->needs(pt);
   app.add_option("--V", V, "speed, ft/s")->needs(pt);
   app.add_option("--alpha-deg", alpha_deg, "angle of attack, deg")->needs(pt);
@@ -74,8 +76,10 @@ int main(int argc, char** argv) {
   app.add_option("--Q-deg-s", Q_deg_s, "pitch rate, deg/s")->needs(pt);
   app.add_option("--Phi", Phi, "fuel-to-air ratio")->needs(pt);
   app.add_option("--delta-e-deg", delta_e_deg, "elevator deflection, deg")->needs(pt);
-  app.add_option("--eta1", eta1, "first elastic coordinate (default: static deflection)")->needs(pt);
-  app.add_option("--eta2", eta2, "second elastic coordinate (default: static deflection)")->needs(pt);
+  app.add_option("--eta1", eta1, "first elastic coordinate (default: static deflection)")
+      ->needs(pt);
+  app.add_option("--eta2", eta2, "second elastic coordinate (default: static deflection)")
+      ->needs(pt);
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -97,10 +101,12 @@ int main(int argc, char** argv) {
       return std::make_pair(x, u);
     };
     std::printf("fahvsim model report, vehicle file %s\n", vehicle_file.c_str());
-    const auto [x1, u1] = make_point(85000.0, 7702.0808, 1.5153, 1.5153, 0.0, 0.2514, 11.4635, std::nan(""), std::nan(""));
+    const auto [x1, u1] = make_point(85000.0, 7702.0808, 1.5153, 1.5153, 0.0, 0.2514, 11.4635,
+                                     std::nan(""), std::nan(""));
     print_point(p, "Hu et al. 2012, Table 1 point", x1, u1, jacobians);
     if (have_point) {
-      const auto [x2, u2] = make_point(h, V, alpha_deg, theta_deg, Q_deg_s, Phi, delta_e_deg, eta1, eta2);
+      const auto [x2, u2] =
+          make_point(h, V, alpha_deg, theta_deg, Q_deg_s, Phi, delta_e_deg, eta1, eta2);
       print_point(p, "user point", x2, u2, jacobians);
     }
   } catch (const std::exception& e) {

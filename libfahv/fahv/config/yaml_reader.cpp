@@ -78,7 +78,9 @@ std::string Section::path(const std::string& key) const {
   return prefix_.empty() ? key : prefix_ + "." + key;
 }
 
-bool Section::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+bool Section::has(const std::string& key) const {
+  return static_cast<bool>(node_[key]);
+}
 
 std::vector<std::string> Section::keys() const {
   std::vector<std::string> out;
@@ -104,7 +106,9 @@ YAML::Node Section::require(const std::string& key, const std::string& expected)
   return n;
 }
 
-void Section::mark_used(const std::string& key) const { used_->insert(key); }
+void Section::mark_used(const std::string& key) const {
+  used_->insert(key);
+}
 
 Section Section::section(const std::string& key) const {
   const YAML::Node n = require(key, "a mapping");
@@ -237,10 +241,10 @@ std::string Section::choice(const std::string& key, const std::vector<std::strin
   fail(key, n.Scalar(), expected);
 }
 
-std::vector<double> Section::numbers(const std::string& key, std::optional<std::size_t> size) const {
-  const std::string expected =
-      size ? "a sequence of " + std::to_string(*size) + " finite numbers"
-           : "a sequence of finite numbers";
+std::vector<double> Section::numbers(const std::string& key,
+                                     std::optional<std::size_t> size) const {
+  const std::string expected = size ? "a sequence of " + std::to_string(*size) + " finite numbers"
+                                    : "a sequence of finite numbers";
   const YAML::Node n = require(key, expected);
   if (!n.IsSequence()) fail(key, describe(n), expected);
   if (size && n.size() != *size) {
@@ -256,9 +260,10 @@ std::vector<double> Section::numbers(const std::string& key, std::optional<std::
   return out;
 }
 
-Eigen::MatrixXd Section::matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols) const {
-  const std::string expected = "a " + std::to_string(rows) + "x" + std::to_string(cols) +
-                               " matrix as a sequence of rows";
+Eigen::MatrixXd Section::matrix(const std::string& key, Eigen::Index rows,
+                                Eigen::Index cols) const {
+  const std::string expected =
+      "a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix as a sequence of rows";
   const YAML::Node n = require(key, expected);
   if (!n.IsSequence() || static_cast<Eigen::Index>(n.size()) != rows) {
     fail(key, describe(n), expected);
@@ -283,8 +288,8 @@ void Section::finish() const {
     const std::string key = kv.first.as<std::string>();
     if (!used_->count(key)) {
       std::vector<std::string> known(used_->begin(), used_->end());
-      throw ConfigError(file_ + ": unknown key '" + path(key) + "' (known keys here: " +
-                        join(known) + ")");
+      throw ConfigError(file_ + ": unknown key '" + path(key) +
+                        "' (known keys here: " + join(known) + ")");
     }
   }
 }

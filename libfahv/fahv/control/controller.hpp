@@ -23,22 +23,22 @@ using Vector2 = Eigen::Matrix<double, 2, 1>;
 
 struct ControllerInput {
   std::uint64_t step = 0;
-  double t = 0.0;        ///< s
-  model::State x;        ///< plant state, absolute
-  Vector2 r;             ///< V_ref ft/s, h_ref ft, absolute
-  model::State xm;       ///< reference-model state, absolute
+  double t = 0.0;   ///< s
+  model::State x;   ///< plant state, absolute
+  Vector2 r;        ///< V_ref ft/s, h_ref ft, absolute
+  model::State xm;  ///< reference-model state, absolute
 };
 
 struct ControllerOutput {
-  model::Input u;        ///< Phi, delta_e rad: absolute, after saturation
+  model::Input u;               ///< Phi, delta_e rad: absolute, after saturation
   Vector2 s = Vector2::Zero();  ///< sliding variable s = S e (Eq. 9)
-  double rho_hat = 0.0;  ///< adaptive estimate (Eq. 25); 0 for laws without one
+  double rho_hat = 0.0;         ///< adaptive estimate (Eq. 25); 0 for laws without one
 };
 
 /// Optional input saturation (absolute limits).
 struct Saturation {
   bool enabled = false;
-  double Phi_min = 0.0, Phi_max = 0.0;          ///< -
+  double Phi_min = 0.0, Phi_max = 0.0;  ///< -
   double delta_e_min_rad = 0.0, delta_e_max_rad = 0.0;
   model::Input apply(const model::Input& u) const;
 };

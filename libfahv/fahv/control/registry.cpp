@@ -27,7 +27,8 @@ std::unique_ptr<Controller> make_controller(std::string_view name) {
   }
   std::string known;
   for (const auto& n : controller_names()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown controller '" + std::string(name) + "' (known: " + known + ")");
+  throw std::invalid_argument("unknown controller '" + std::string(name) + "' (known: " + known +
+                              ")");
 }
 
 std::vector<std::string> controller_names() {

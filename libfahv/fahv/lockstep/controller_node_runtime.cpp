@@ -19,7 +19,8 @@ void run_controller_node(const NodeCommon& c) {
   // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::Control> writer(participant, transport::Lane::lockstep);
   ObserverFeeds<fahv_msgs::msg::ControlBatch> observers(participant);
-  transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant, transport::Lane::lockstep);
+  transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant,
+                                                             transport::Lane::lockstep);
   ReferenceWindow references(participant);  // r_k from the reference node's batch feed
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::reference)},
                   cfg.loop.peer_timeout_s);

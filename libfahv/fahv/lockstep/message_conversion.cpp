@@ -34,7 +34,8 @@ loop::StateSample from_message(const fahv_msgs::msg::PlantState& m) {
   copy_from(s.x, m.x());
   copy_from(s.y, m.y());
   copy_from(s.u, m.u());
-  s.status = m.status() <= 2 ? static_cast<loop::PlantStatus>(m.status()) : loop::PlantStatus::kAborted;
+  s.status =
+      m.status() <= 2 ? static_cast<loop::PlantStatus>(m.status()) : loop::PlantStatus::kAborted;
   return s;
 }
 

@@ -2,9 +2,8 @@
 // into a NodeCommon (configuration, vehicle and gains read and validated once).
 #pragma once
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "fahv/lockstep/node_runtimes.hpp"
 

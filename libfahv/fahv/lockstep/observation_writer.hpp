@@ -33,8 +33,8 @@ class ObserverFeeds {
   using Sample = typename transport::MessageTraits<Batch>::Sample;
   explicit ObserverFeeds(transport::Participant& participant)
       : batch_writer_(participant),
-        per_step_(participant, transport::MessageTraits<Sample>::topic.dds_name, transport::QosProfile::lookahead,
-                  transport::Lane::observable) {
+        per_step_(participant, transport::MessageTraits<Sample>::topic.dds_name,
+                  transport::QosProfile::lookahead, transport::Lane::observable) {
     pending_.reserve(capacity());
   }
   ObserverFeeds(const ObserverFeeds&) = delete;
@@ -43,7 +43,7 @@ class ObserverFeeds {
   ~ObserverFeeds() {
     try {
       finish(kLastFlushTimeout);  // an asynchronous writer still has to send it
-    } catch (...) {  // the run is failing already; its own error is reported
+    } catch (...) {               // the run is failing already; its own error is reported
     }
   }
 

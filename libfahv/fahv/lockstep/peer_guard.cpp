@@ -65,8 +65,9 @@ void PeerGuard::check() const {
     throw LockstepError(msg + "; stopping", kExitPeer);
   }
   if (!lost_->left.empty() && std::chrono::steady_clock::now() - lost_->first_left > kLeftGrace) {
-    throw LockstepError(name_ + ": peer " + join(lost_->left) + " left the run before its end; stopping",
-                        kExitPeer);
+    throw LockstepError(
+        name_ + ": peer " + join(lost_->left) + " left the run before its end; stopping",
+        kExitPeer);
   }
 }
 
@@ -74,7 +75,8 @@ void PeerGuard::wait_matched(const std::vector<Need>& needs, double timeout_s) c
   bool met = false;
   try {
     met = transport::wait_for_peers(
-        name_, needs, std::chrono::milliseconds(static_cast<std::int64_t>(std::llround(timeout_s * 1000.0))));
+        name_, needs,
+        std::chrono::milliseconds(static_cast<std::int64_t>(std::llround(timeout_s * 1000.0))));
   } catch (const std::runtime_error& e) {
     throw LockstepError(e.what(), kExitPeer);
   }

@@ -25,9 +25,9 @@ namespace fahv::lockstep {
 /// Exit codes of the node programs, also used by the launcher's messages.
 enum ExitCode : int {
   kExitOk = 0,
-  kExitConfig = 1,      ///< bad configuration or start-up failure
-  kExitPeer = 2,        ///< a peer was missing, lost or silent
-  kExitAborted = 3,     ///< the plant left the model's domain
+  kExitConfig = 1,   ///< bad configuration or start-up failure
+  kExitPeer = 2,     ///< a peer was missing, lost or silent
+  kExitAborted = 3,  ///< the plant left the model's domain
   kExitInterrupted = 130,
 };
 
@@ -68,8 +68,8 @@ class PeerGuard {
   /// (removed its participant, nobody dropped): for a node whose run ends when
   /// that peer ends it (the reference node, with the plant).
   template <class T, class What>
-  std::optional<T> take_unless_ended(transport::Reader<T>& reader, const What& what, std::string_view from,
-                                     const std::string& ender) const {
+  std::optional<T> take_unless_ended(transport::Reader<T>& reader, const What& what,
+                                     std::string_view from, const std::string& ender) const {
     return take_impl(reader, what, from, &ender);
   }
 
@@ -95,17 +95,18 @@ class PeerGuard {
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(timeout_s_));
     for (;;) {
-      const auto slice = std::min(deadline, std::chrono::steady_clock::now() +
-                                                std::chrono::milliseconds(50));
+      const auto slice =
+          std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
       if (reader.wait_take(out, slice)) return out;
       if (transport::stop_requested()) {
-        throw LockstepError(name_ + ": interrupted while waiting for " + describe(what), kExitInterrupted);
+        throw LockstepError(name_ + ": interrupted while waiting for " + describe(what),
+                            kExitInterrupted);
       }
       if (ender != nullptr && ended_by(*ender)) return std::nullopt;
       check();
       if (std::chrono::steady_clock::now() >= deadline) {
-        throw LockstepError(name_ + ": no " + describe(what) + " from " + std::string(from) + " within " +
-                                seconds(timeout_s_) + " (peer silent); stopping",
+        throw LockstepError(name_ + ": no " + describe(what) + " from " + std::string(from) +
+                                " within " + seconds(timeout_s_) + " (peer silent); stopping",
                             kExitPeer);
       }
     }

@@ -24,7 +24,8 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
   transport::Participant participant(c.domain_id, std::string(tn::plant));
   // x_k to the controller on the lockstep lane; observers (ROS 2 tools) and the
   // recorder get it in batches.
-  transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant, transport::Lane::lockstep);
+  transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant,
+                                                             transport::Lane::lockstep);
   ObserverFeeds<fahv_msgs::msg::PlantStateBatch> state_observers(participant);
   transport::Writer<rosgraph_msgs::msg::Clock> clock_writer(participant);
   transport::Reader<fahv_msgs::msg::Control> control_reader(participant, transport::Lane::lockstep);
@@ -73,7 +74,8 @@ loop::RunSummary run_plant_node(const PlantNodeOptions& options) {
       break;
     }
     const auto u = from_message(guard.take(
-        control_reader, [&x] { return "control for step " + std::to_string(x.step); }, tn::controller));
+        control_reader, [&x] { return "control for step " + std::to_string(x.step); },
+        tn::controller));
     if (u.step != x.step) {
       throw LockstepError("plant_node: expected control for step " + std::to_string(x.step) +
                               ", received step " + std::to_string(u.step) + " from controller_node",

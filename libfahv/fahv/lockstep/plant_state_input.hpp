@@ -14,7 +14,8 @@ inline loop::StateSample take_plant_state(const PeerGuard& guard,
                                           transport::Reader<fahv_msgs::msg::PlantState>& reader,
                                           std::uint64_t expected) {
   const auto x = from_message(guard.take(
-      reader, [expected] { return "plant state for step " + std::to_string(expected); }, transport::node::plant));
+      reader, [expected] { return "plant state for step " + std::to_string(expected); },
+      transport::node::plant));
   if (x.step != expected) {
     throw LockstepError(guard.name() + ": expected the plant state of step " +
                             std::to_string(expected) + ", received step " + std::to_string(x.step),

@@ -29,10 +29,11 @@ void run_reference_node(const NodeCommon& c) {
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::controller)},
                   cfg.loop.peer_timeout_s);
   std::vector<std::string> window_readers{std::string(tn::plant), std::string(tn::controller)};
-  window_readers.insert(window_readers.end(), c.extra_subscribers.begin(), c.extra_subscribers.end());
-  guard.wait_matched({{&feeds.batch_endpoint(), window_readers},
-                      {&clock_reader, {std::string(tn::plant)}}},
-                     cfg.loop.startup_timeout_s);
+  window_readers.insert(window_readers.end(), c.extra_subscribers.begin(),
+                        c.extra_subscribers.end());
+  guard.wait_matched(
+      {{&feeds.batch_endpoint(), window_readers}, {&clock_reader, {std::string(tn::plant)}}},
+      cfg.loop.startup_timeout_s);
 
   // The reference is open loop (it depends on t only), so it can run ahead of
   // the plant: r_0 .. r_W now, then on each /clock tick t_k up to r_{k+W}
@@ -55,7 +56,8 @@ void run_reference_node(const NodeCommon& c) {
     const auto tick = guard.take_unless_ended(clock_reader, "/clock tick", plant, plant);
     if (!tick) break;
     const double t = tick->clock().sec() + 1e-9 * tick->clock().nanosec();
-    const auto k = static_cast<std::uint64_t>(std::max(0LL, std::llround(t / cfg.loop.control_period_s)));
+    const auto k =
+        static_cast<std::uint64_t>(std::max(0LL, std::llround(t / cfg.loop.control_period_s)));
     if (k >= last_step) break;
     publish_up_to(k + lookahead);
   }

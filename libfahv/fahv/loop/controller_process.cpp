@@ -7,8 +7,7 @@
 namespace fahv::loop {
 
 ControllerProcess::ControllerProcess(const RunConfig& config, const synthesis::Gains& gains)
-    : controller_(control::make_controller(config.controller.name)),
-      name_(config.controller.name) {
+    : controller_(control::make_controller(config.controller.name)), name_(config.controller.name) {
   controller_->configure(gains, config.controller_settings());
 }
 

@@ -10,8 +10,8 @@ PlantProcess::PlantProcess(const RunConfig& config, const model::VehicleParams& 
                            const synthesis::Gains& gains)
     : config_(config), num_steps_(config.loop.num_steps()) {
   const model::VehicleParams truth = model::apply_uncertainty(nominal, config.plant.uncertainty);
-  integrator_ = std::make_unique<sim::PlantIntegrator>(truth, config.plant.disturbance,
-                                                       config.plant.cvode);
+  integrator_ =
+      std::make_unique<sim::PlantIntegrator>(truth, config.plant.disturbance, config.plant.cvode);
   integrator_->reset(0.0, gains.x_trim);
   current_.step = 0;
   current_.t = 0.0;
@@ -23,7 +23,9 @@ PlantProcess::PlantProcess(const RunConfig& config, const model::VehicleParams& 
 
 PlantProcess::~PlantProcess() = default;
 
-sim::IntegratorStats PlantProcess::integrator_stats() const { return integrator_->stats(); }
+sim::IntegratorStats PlantProcess::integrator_stats() const {
+  return integrator_->stats();
+}
 
 const StateSample& PlantProcess::advance(const ControlSample& u) {
   if (done()) throw std::logic_error("PlantProcess::advance called after the last step");

@@ -75,7 +75,8 @@ RunConfig load_run_config(const std::filesystem::path& file, const RunOverrides&
     const double ratio = rc.loop.clock_period_s / rc.loop.control_period_s;
     if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
       loop.fail("clock_period_s", text(rc.loop.clock_period_s),
-                "a whole multiple (>= 1) of loop.control_period_s = " + text(rc.loop.control_period_s) + " s");
+                "a whole multiple (>= 1) of loop.control_period_s = " +
+                    text(rc.loop.control_period_s) + " s");
     }
     // The reference node waits at most peer_timeout_s for the next tick.
     if (rc.loop.clock_period_s > 0.1 * rc.loop.peer_timeout_s) {

@@ -22,8 +22,8 @@ inline constexpr const char* kRunSchema = "fahvsim.sim/1";
 struct LoopSettings {
   double control_period_s = 1e-3;
   double horizon_s = 300.0;
-  double startup_timeout_s = 30.0;  ///< waiting for peers to match
-  double peer_timeout_s = 1.5;      ///< a silent peer ends the run after this
+  double startup_timeout_s = 30.0;    ///< waiting for peers to match
+  double peer_timeout_s = 1.5;        ///< a silent peer ends the run after this
   double progress_interval_s = 10.0;  ///< simulated seconds between progress lines
   /// /clock publication period, a whole number of control periods. The
   /// reference node paces its look-ahead window on /clock.

@@ -104,27 +104,27 @@ std::string RunSummary::to_json() const {
 
 std::string RunSummary::to_text() const {
   char buf[2048];
-  std::snprintf(
-      buf, sizeof buf,
-      "run summary (%s, %s, controller %s)\n"
-      "  status                 %s%s%s\n"
-      "  steps                  %llu (%.3f s simulated, period %.4g s)\n"
-      "  max |V - V_ref|        %.4f ft/s   (final %+.4f ft/s)\n"
-      "  max |h - h_ref|        %.4f ft     (final %+.4f ft)\n"
-      "  max |alpha|            %.4f deg\n"
-      "  max |gamma|            %.4f deg\n"
-      "  Phi range              [%.5f, %.5f]\n"
-      "  delta_e range          [%.4f, %.4f] deg\n"
-      "  max ||s||              %.6g\n"
-      "  final rho_hat          %.6g\n"
-      "  wall time              %.3f s\n"
-      "  real-time factor       %.2f x\n"
-      "  lockstep steps/s       %.0f\n",
-      reference_case.c_str(), mode.c_str(), controller.c_str(), status.c_str(),
-      reason.empty() ? "" : ": ", reason.c_str(), static_cast<unsigned long long>(steps),
-      sim_time_s, control_period_s, max_abs_e_V_ft_s, final_e_V_ft_s, max_abs_e_h_ft,
-      final_e_h_ft, max_abs_alpha_deg, max_abs_gamma_deg, Phi_min, Phi_max, delta_e_min_deg,
-      delta_e_max_deg, max_abs_s, final_rho_hat, wall_time_s, real_time_factor, steps_per_second);
+  std::snprintf(buf, sizeof buf,
+                "run summary (%s, %s, controller %s)\n"
+                "  status                 %s%s%s\n"
+                "  steps                  %llu (%.3f s simulated, period %.4g s)\n"
+                "  max |V - V_ref|        %.4f ft/s   (final %+.4f ft/s)\n"
+                "  max |h - h_ref|        %.4f ft     (final %+.4f ft)\n"
+                "  max |alpha|            %.4f deg\n"
+                "  max |gamma|            %.4f deg\n"
+                "  Phi range              [%.5f, %.5f]\n"
+                "  delta_e range          [%.4f, %.4f] deg\n"
+                "  max ||s||              %.6g\n"
+                "  final rho_hat          %.6g\n"
+                "  wall time              %.3f s\n"
+                "  real-time factor       %.2f x\n"
+                "  lockstep steps/s       %.0f\n",
+                reference_case.c_str(), mode.c_str(), controller.c_str(), status.c_str(),
+                reason.empty() ? "" : ": ", reason.c_str(), static_cast<unsigned long long>(steps),
+                sim_time_s, control_period_s, max_abs_e_V_ft_s, final_e_V_ft_s, max_abs_e_h_ft,
+                final_e_h_ft, max_abs_alpha_deg, max_abs_gamma_deg, Phi_min, Phi_max,
+                delta_e_min_deg, delta_e_max_deg, max_abs_s, final_rho_hat, wall_time_s,
+                real_time_factor, steps_per_second);
   return buf;
 }
 

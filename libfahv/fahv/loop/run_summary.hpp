@@ -14,10 +14,10 @@ namespace fahv::loop {
 struct RunSummary {
   std::string controller;
   std::string reference_case;
-  std::string mode;    ///< "distributed" or "in-process"
-  std::string status;  ///< "finished", "aborted" or "failed"
-  std::string reason;  ///< why it stopped early, "" when finished
-  std::uint64_t steps = 0;       ///< lockstep steps completed
+  std::string mode;         ///< "distributed" or "in-process"
+  std::string status;       ///< "finished", "aborted" or "failed"
+  std::string reason;       ///< why it stopped early, "" when finished
+  std::uint64_t steps = 0;  ///< lockstep steps completed
   double sim_time_s = 0.0;
   double control_period_s = 0.0;
   double max_abs_e_V_ft_s = 0.0, final_e_V_ft_s = 0.0;  ///< V - V_ref
@@ -26,11 +26,11 @@ struct RunSummary {
   double max_abs_gamma_deg = 0.0;
   double Phi_min = 0.0, Phi_max = 0.0;
   double delta_e_min_deg = 0.0, delta_e_max_deg = 0.0;
-  double max_abs_s = 0.0;      ///< max ||s||
+  double max_abs_s = 0.0;  ///< max ||s||
   double final_rho_hat = 0.0;
   double wall_time_s = 0.0;
-  double real_time_factor = 0.0;   ///< simulated seconds per wall second
-  double steps_per_second = 0.0;   ///< lockstep steps per wall second
+  double real_time_factor = 0.0;  ///< simulated seconds per wall second
+  double steps_per_second = 0.0;  ///< lockstep steps per wall second
 
   std::string to_json() const;
   std::string to_text() const;

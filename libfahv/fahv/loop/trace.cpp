@@ -11,13 +11,17 @@ TraceWriter::TraceWriter(const std::filesystem::path& file) : file_(file) {
   f_ = std::fopen(file.c_str(), "w");
   if (!f_) throw std::runtime_error(file.string() + ": cannot open the trace file for writing");
   std::fputs("step,t", f_);
-  for (auto n : model::kStateNames) std::fprintf(f_, ",x.%.*s", static_cast<int>(n.size()), n.data());
+  for (auto n : model::kStateNames)
+    std::fprintf(f_, ",x.%.*s", static_cast<int>(n.size()), n.data());
   std::fputs(",u_applied.Phi,u_applied.delta_e,r.V_ref,r.h_ref", f_);
-  for (auto n : model::kStateNames) std::fprintf(f_, ",xm.%.*s", static_cast<int>(n.size()), n.data());
+  for (auto n : model::kStateNames)
+    std::fprintf(f_, ",xm.%.*s", static_cast<int>(n.size()), n.data());
   std::fputs(",u.Phi,u.delta_e,s.1,s.2,rho_hat\n", f_);
 }
 
-TraceWriter::~TraceWriter() { close(); }
+TraceWriter::~TraceWriter() {
+  close();
+}
 
 void TraceWriter::close() {
   if (f_) {

@@ -14,14 +14,20 @@ struct UnitChoice {
 
 std::vector<UnitChoice> units_for(int state) {
   switch (state) {
-    case kH: return {{"ft/s", 1.0}};
-    case kV: return {{"ft/s^2", 1.0}};
+    case kH:
+      return {{"ft/s", 1.0}};
+    case kV:
+      return {{"ft/s^2", 1.0}};
     case kAlpha:
-    case kTheta: return {{"rad/s", 1.0}, {"deg/s", kDegToRad}};
-    case kQ: return {{"rad/s^2", 1.0}, {"deg/s^2", kDegToRad}};
+    case kTheta:
+      return {{"rad/s", 1.0}, {"deg/s", kDegToRad}};
+    case kQ:
+      return {{"rad/s^2", 1.0}, {"deg/s^2", kDegToRad}};
     case kEta1:
-    case kEta2: return {{"1/s", 1.0}};
-    default: return {{"1/s^2", 1.0}};
+    case kEta2:
+      return {{"1/s", 1.0}};
+    default:
+      return {{"1/s^2", 1.0}};
   }
 }
 

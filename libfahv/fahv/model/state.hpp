@@ -15,10 +15,9 @@
 //   output 0 V (ft/s), 1 h (ft);  flight-path angle gamma = theta - alpha.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <string_view>
-
-#include <Eigen/Core>
 
 namespace fahv::model {
 
@@ -72,7 +71,9 @@ inline OutputMatrix output_matrix() {
   return C;
 }
 
-inline Output output(const State& x) { return Output(x(kV), x(kH)); }
+inline Output output(const State& x) {
+  return Output(x(kV), x(kH));
+}
 
 inline constexpr double kDegToRad = 0.017453292519943295;
 inline constexpr double kRadToDeg = 57.29577951308232;

@@ -14,8 +14,12 @@ std::size_t index_of(std::string_view name) {
 }
 }  // namespace
 
-double& Uncertainty::operator[](std::string_view name) { return multiplier[index_of(name)]; }
-double Uncertainty::operator[](std::string_view name) const { return multiplier[index_of(name)]; }
+double& Uncertainty::operator[](std::string_view name) {
+  return multiplier[index_of(name)];
+}
+double Uncertainty::operator[](std::string_view name) const {
+  return multiplier[index_of(name)];
+}
 
 bool Uncertainty::nominal() const {
   for (double m : multiplier) {

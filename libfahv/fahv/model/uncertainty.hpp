@@ -13,8 +13,8 @@ namespace fahv::model {
 struct Uncertainty {
   /// Coefficients that carry a multiplier, in configuration order.
   static constexpr std::array<std::string_view, 14> kCoefficients = {
-      "CL_alpha", "CL_delta_e", "CL_0",    "CD_alpha2", "CD_alpha", "CD_delta_e2", "CD_delta_e",
-      "CD_0",     "CM_alpha2",  "CM_alpha", "CM_0",     "c_e",      "S",           "cbar"};
+      "CL_alpha", "CL_delta_e", "CL_0",     "CD_alpha2", "CD_alpha", "CD_delta_e2", "CD_delta_e",
+      "CD_0",     "CM_alpha2",  "CM_alpha", "CM_0",      "c_e",      "S",           "cbar"};
   /// Multipliers, indexed as kCoefficients; 1 = nominal.
   std::array<double, kCoefficients.size()> multiplier = [] {
     std::array<double, kCoefficients.size()> m{};

@@ -1,7 +1,6 @@
 #include "fahv/model/vehicle_model.hpp"
 
 #include <cstdio>
-
 #include <unsupported/Eigen/AutoDiff>
 
 namespace fahv::model {

@@ -131,9 +131,9 @@ State state_derivative(const VehicleParams& p, const State& x, const Input& u);
 
 /// Exact Jacobians at (x, u).
 struct Linearization {
-  State x_dot;     ///< f(x, u)
-  StateMatrix A;   ///< df/dx
-  InputMatrix B;   ///< df/du
+  State x_dot;    ///< f(x, u)
+  StateMatrix A;  ///< df/dx
+  InputMatrix B;  ///< df/du
 };
 Linearization linearize(const VehicleParams& p, const State& x, const Input& u);
 

@@ -34,7 +34,9 @@ class ByteWriter {
   std::size_t size() const { return out_.size(); }
   // Overwrites a previously reserved little-endian value at `offset`.
   template <typename T>
-  void patch(std::size_t offset, T v) { std::memcpy(out_.data() + offset, &v, sizeof(T)); }
+  void patch(std::size_t offset, T v) {
+    std::memcpy(out_.data() + offset, &v, sizeof(T));
+  }
 
  private:
   Bytes& out_;
@@ -71,8 +73,9 @@ class ByteReader {
  private:
   void need(std::size_t n, const char* field) const {
     if (n > data_.size() - pos_)
-      throw std::out_of_range(std::string("record field '") + field + "' needs " + std::to_string(n) +
-                              " bytes but only " + std::to_string(data_.size() - pos_) + " remain");
+      throw std::out_of_range(std::string("record field '") + field + "' needs " +
+                              std::to_string(n) + " bytes but only " +
+                              std::to_string(data_.size() - pos_) + " remain");
   }
   std::span<const std::byte> data_;
   std::size_t pos_ = 0;

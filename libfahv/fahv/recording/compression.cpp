@@ -9,9 +9,12 @@ namespace fahv::recording {
 
 std::string_view compression_name(Compression c) {
   switch (c) {
-    case Compression::zstd: return "zstd";
-    case Compression::lz4: return "lz4";
-    case Compression::none: break;
+    case Compression::zstd:
+      return "zstd";
+    case Compression::lz4:
+      return "lz4";
+    case Compression::none:
+      break;
   }
   return "";
 }
@@ -24,7 +27,8 @@ Compression parse_compression(std::string_view name) {
                               "': expected one of zstd, lz4, none.");
 }
 
-void compress(Compression c, int level, std::span<const std::byte> in, std::vector<std::byte>& out) {
+void compress(Compression c, int level, std::span<const std::byte> in,
+              std::vector<std::byte>& out) {
   out.clear();
   switch (c) {
     case Compression::none:
@@ -33,7 +37,9 @@ void compress(Compression c, int level, std::span<const std::byte> in, std::vect
     case Compression::zstd: {
       out.resize(ZSTD_compressBound(in.size()));
       const std::size_t n = ZSTD_compress(out.data(), out.size(), in.data(), in.size(), level);
-      if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(n) + ".");
+      if (ZSTD_isError(n))
+        throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(n) +
+                                 ".");
       out.resize(n);
       return;
     }
@@ -41,8 +47,11 @@ void compress(Compression c, int level, std::span<const std::byte> in, std::vect
       LZ4F_preferences_t prefs{};
       prefs.frameInfo.contentSize = in.size();
       out.resize(LZ4F_compressFrameBound(in.size(), &prefs));
-      const std::size_t n = LZ4F_compressFrame(out.data(), out.size(), in.data(), in.size(), &prefs);
-      if (LZ4F_isError(n)) throw std::runtime_error(std::string("lz4 compression failed: ") + LZ4F_getErrorName(n) + ".");
+      const std::size_t n =
+          LZ4F_compressFrame(out.data(), out.size(), in.data(), in.size(), &prefs);
+      if (LZ4F_isError(n))
+        throw std::runtime_error(std::string("lz4 compression failed: ") + LZ4F_getErrorName(n) +
+                                 ".");
       out.resize(n);
       return;
     }
@@ -64,7 +73,8 @@ void decompress_lz4(std::span<const std::byte> in, std::size_t size, std::vector
     ret = LZ4F_decompress(ctx, out.data() + out_pos, &dst, in.data() + in_pos, &src, nullptr);
     if (LZ4F_isError(ret)) {
       LZ4F_freeDecompressionContext(ctx);
-      throw std::runtime_error(std::string("lz4 decompression failed: ") + LZ4F_getErrorName(ret) + ".");
+      throw std::runtime_error(std::string("lz4 decompression failed: ") + LZ4F_getErrorName(ret) +
+                               ".");
     }
     in_pos += src;
     out_pos += dst;
@@ -72,26 +82,28 @@ void decompress_lz4(std::span<const std::byte> in, std::size_t size, std::vector
   }
   LZ4F_freeDecompressionContext(ctx);
   if (out_pos != size || ret != 0)
-    throw std::runtime_error("lz4 chunk decompressed to " + std::to_string(out_pos) + " bytes, expected " +
-                             std::to_string(size) + ".");
+    throw std::runtime_error("lz4 chunk decompressed to " + std::to_string(out_pos) +
+                             " bytes, expected " + std::to_string(size) + ".");
 }
 
 }  // namespace
 
-void decompress(std::string_view compression, std::span<const std::byte> in, std::size_t uncompressed_size,
-                std::vector<std::byte>& out) {
+void decompress(std::string_view compression, std::span<const std::byte> in,
+                std::size_t uncompressed_size, std::vector<std::byte>& out) {
   out.resize(uncompressed_size);
   if (compression.empty()) {
     if (in.size() != uncompressed_size)
-      throw std::runtime_error("Uncompressed chunk has " + std::to_string(in.size()) + " bytes, expected " +
-                               std::to_string(uncompressed_size) + ".");
+      throw std::runtime_error("Uncompressed chunk has " + std::to_string(in.size()) +
+                               " bytes, expected " + std::to_string(uncompressed_size) + ".");
     out.assign(in.begin(), in.end());
   } else if (compression == "zstd") {
     const std::size_t n = ZSTD_decompress(out.data(), out.size(), in.data(), in.size());
-    if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd decompression failed: ") + ZSTD_getErrorName(n) + ".");
+    if (ZSTD_isError(n))
+      throw std::runtime_error(std::string("zstd decompression failed: ") + ZSTD_getErrorName(n) +
+                               ".");
     if (n != uncompressed_size)
-      throw std::runtime_error("zstd chunk decompressed to " + std::to_string(n) + " bytes, expected " +
-                               std::to_string(uncompressed_size) + ".");
+      throw std::runtime_error("zstd chunk decompressed to " + std::to_string(n) +
+                               " bytes, expected " + std::to_string(uncompressed_size) + ".");
   } else if (compression == "lz4") {
     decompress_lz4(in, uncompressed_size, out);
   } else {

@@ -23,7 +23,7 @@ void compress(Compression c, int level, std::span<const std::byte> in, std::vect
 
 // Decompresses into `out` (resized to uncompressed_size). Throws
 // std::runtime_error when the data is corrupt or does not have that size.
-void decompress(std::string_view compression, std::span<const std::byte> in, std::size_t uncompressed_size,
-                std::vector<std::byte>& out);
+void decompress(std::string_view compression, std::span<const std::byte> in,
+                std::size_t uncompressed_size, std::vector<std::byte>& out);
 
 }  // namespace fahv::recording

@@ -11,7 +11,11 @@ namespace fahv::recording {
 // Incremental use: c = crc32_update(0, a); c = crc32_update(c, b) equals crc32(a + b).
 std::uint32_t crc32_update(std::uint32_t crc, const void* data, std::size_t size);
 
-inline std::uint32_t crc32(const void* data, std::size_t size) { return crc32_update(0, data, size); }
-inline std::uint32_t crc32(std::string_view s) { return crc32_update(0, s.data(), s.size()); }
+inline std::uint32_t crc32(const void* data, std::size_t size) {
+  return crc32_update(0, data, size);
+}
+inline std::uint32_t crc32(std::string_view s) {
+  return crc32_update(0, s.data(), s.size());
+}
 
 }  // namespace fahv::recording

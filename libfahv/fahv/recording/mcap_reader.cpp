@@ -61,7 +61,8 @@ Statistics parse_statistics(ByteReader r) {
   s.chunk_count = r.get<std::uint32_t>("statistics.chunk_count");
   s.message_start_time = r.get<std::uint64_t>("statistics.message_start_time");
   s.message_end_time = r.get<std::uint64_t>("statistics.message_end_time");
-  ByteReader m(r.take(r.get<std::uint32_t>("statistics.channel_message_counts"), "statistics.channel_message_counts"));
+  ByteReader m(r.take(r.get<std::uint32_t>("statistics.channel_message_counts"),
+                      "statistics.channel_message_counts"));
   while (m.remaining() > 0) {
     const auto id = m.get<std::uint16_t>("channel_message_counts key");
     s.channel_message_counts[id] = m.get<std::uint64_t>("channel_message_counts value");
@@ -71,7 +72,8 @@ Statistics parse_statistics(ByteReader r) {
 
 std::string parse_chunk_index_compression(ByteReader r) {
   r.take(32, "chunk_index times and offsets");
-  r.take(r.get<std::uint32_t>("chunk_index.message_index_offsets"), "chunk_index.message_index_offsets");
+  r.take(r.get<std::uint32_t>("chunk_index.message_index_offsets"),
+         "chunk_index.message_index_offsets");
   r.get<std::uint64_t>("chunk_index.message_index_length");
   return r.str("chunk_index.compression");
 }
@@ -91,7 +93,9 @@ void count_message(Statistics& s, const MessageView& m) {
 
 McapReader::McapReader(std::filesystem::path path, ReadMode mode) : path_(std::move(path)) {
   const int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw McapError("Cannot open the MCAP file '" + path_.string() + "': " + std::strerror(errno) + ".");
+  if (fd < 0)
+    throw McapError("Cannot open the MCAP file '" + path_.string() + "': " + std::strerror(errno) +
+                    ".");
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
@@ -103,7 +107,8 @@ McapReader::McapReader(std::filesystem::path path, ReadMode mode) : path_(std::m
     if (p == MAP_FAILED) {
       const int err = errno;
       ::close(fd);
-      throw McapError("Cannot map the MCAP file '" + path_.string() + "': " + std::strerror(err) + ".");
+      throw McapError("Cannot map the MCAP file '" + path_.string() + "': " + std::strerror(err) +
+                      ".");
     }
     map_ = static_cast<const std::byte*>(p);
   }
@@ -111,7 +116,8 @@ McapReader::McapReader(std::filesystem::path path, ReadMode mode) : path_(std::m
   summary_.file_size = size_;
   if (size_ < sizeof kMcapMagic || std::memcmp(map_, kMcapMagic, sizeof kMcapMagic) != 0) {
     if (map_ != nullptr) ::munmap(const_cast<std::byte*>(map_), size_);
-    throw McapError("The file '" + path_.string() + "' is not an MCAP file: it does not start with the MCAP magic bytes.");
+    throw McapError("The file '" + path_.string() +
+                    "' is not an MCAP file: it does not start with the MCAP magic bytes.");
   }
   try {
     std::string why = "recovery was requested";
@@ -119,7 +125,8 @@ McapReader::McapReader(std::filesystem::path path, ReadMode mode) : path_(std::m
     data_end_ = size_;
     summary_ = McapSummary{};
     summary_.file_size = size_;
-    summary_.source = why == "the footer has no summary section" ? SummarySource::scan : SummarySource::recovery;
+    summary_.source =
+        why == "the footer has no summary section" ? SummarySource::scan : SummarySource::recovery;
     summary_.recovery_reason = why;
     scan(true, nullptr);
     data_end_ = summary_.readable_bytes;
@@ -145,7 +152,8 @@ bool McapReader::read_summary_section(std::string& why) {
     return false;
   }
   if (std::memcmp(map_ + size_ - 8, kMcapMagic, 8) != 0) {
-    why = "the file does not end with the MCAP magic bytes (no footer: the writer did not close it)";
+    why =
+        "the file does not end with the MCAP magic bytes (no footer: the writer did not close it)";
     return false;
   }
   const std::uint64_t footer = size_ - 8 - kFooterRecord;
@@ -166,7 +174,8 @@ bool McapReader::read_summary_section(std::string& why) {
     why = "the footer's summary offsets point outside the file";
     return false;
   }
-  if (summary_crc != 0 && crc32(map_ + summary_start, footer + kRecordPrefix + 16 - summary_start) != summary_crc) {
+  if (summary_crc != 0 &&
+      crc32(map_ + summary_start, footer + kRecordPrefix + 16 - summary_start) != summary_crc) {
     why = "the summary CRC does not match";
     return false;
   }
@@ -186,11 +195,25 @@ bool McapReader::read_summary_section(std::string& why) {
     }
     ByteReader r(bytes(pos + kRecordPrefix, len));
     switch (op) {
-      case Opcode::schema: { Schema s = parse_schema(r); summary_.schemas[s.id] = s; break; }
-      case Opcode::channel: { Channel c = parse_channel(r); summary_.channels[c.id] = c; break; }
-      case Opcode::statistics: summary_.statistics = parse_statistics(r); have_stats = true; break;
-      case Opcode::chunk_index: ++summary_.chunk_compressions[parse_chunk_index_compression(r)]; break;
-      default: break;
+      case Opcode::schema: {
+        Schema s = parse_schema(r);
+        summary_.schemas[s.id] = s;
+        break;
+      }
+      case Opcode::channel: {
+        Channel c = parse_channel(r);
+        summary_.channels[c.id] = c;
+        break;
+      }
+      case Opcode::statistics:
+        summary_.statistics = parse_statistics(r);
+        have_stats = true;
+        break;
+      case Opcode::chunk_index:
+        ++summary_.chunk_compressions[parse_chunk_index_compression(r)];
+        break;
+      default:
+        break;
     }
     pos += kRecordPrefix + len;
   }
@@ -224,10 +247,16 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
   auto on_inner = [&](Opcode op, ByteReader r) {
     switch (op) {
       case Opcode::schema:
-        if (build_summary) { Schema x = parse_schema(r); s.schemas[x.id] = x; }
+        if (build_summary) {
+          Schema x = parse_schema(r);
+          s.schemas[x.id] = x;
+        }
         break;
       case Opcode::channel:
-        if (build_summary) { Channel x = parse_channel(r); s.channels[x.id] = x; }
+        if (build_summary) {
+          Channel x = parse_channel(r);
+          s.channels[x.id] = x;
+        }
         break;
       case Opcode::message: {
         const MessageView m = parse_message(r);
@@ -235,17 +264,27 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
         if (f != nullptr) (*f)(m);
         break;
       }
-      default: break;
+      default:
+        break;
     }
   };
   while (pos < data_end_) {
-    if (data_end_ - pos < kRecordPrefix) { stop = "the file ends inside a record prefix"; break; }
+    if (data_end_ - pos < kRecordPrefix) {
+      stop = "the file ends inside a record prefix";
+      break;
+    }
     ByteReader p(bytes(pos, kRecordPrefix));
     const auto op = static_cast<Opcode>(p.get<std::uint8_t>("opcode"));
     const auto len = p.get<std::uint64_t>("length");
-    if (len > data_end_ - pos - kRecordPrefix) { stop = "the file ends inside a record"; break; }
+    if (len > data_end_ - pos - kRecordPrefix) {
+      stop = "the file ends inside a record";
+      break;
+    }
     ByteReader r(bytes(pos + kRecordPrefix, len));
-    if (op == Opcode::data_end || op == Opcode::footer) { pos = data_end_; break; }
+    if (op == Opcode::data_end || op == Opcode::footer) {
+      pos = data_end_;
+      break;
+    }
     if (op == Opcode::header && build_summary) {
       s.profile = r.str("header.profile");
       s.library = r.str("header.library");
@@ -265,14 +304,16 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
           ByteReader cp(std::span<const std::byte>(chunk).subspan(q));
           cp.get<std::uint8_t>("opcode");
           const auto clen = cp.get<std::uint64_t>("length");
-          if (clen > chunk.size() - q - kRecordPrefix) throw std::runtime_error("a record runs past its chunk");
+          if (clen > chunk.size() - q - kRecordPrefix)
+            throw std::runtime_error("a record runs past its chunk");
           q += kRecordPrefix + clen;
         }
         for (std::size_t q = 0; q < chunk.size();) {
           ByteReader cp(std::span<const std::byte>(chunk).subspan(q));
           const auto cop = static_cast<Opcode>(cp.get<std::uint8_t>("opcode"));
           const auto clen = cp.get<std::uint64_t>("length");
-          on_inner(cop, ByteReader(std::span<const std::byte>(chunk).subspan(q + kRecordPrefix, clen)));
+          on_inner(cop,
+                   ByteReader(std::span<const std::byte>(chunk).subspan(q + kRecordPrefix, clen)));
           q += kRecordPrefix + clen;
         }
         if (build_summary) {
@@ -281,7 +322,8 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
         }
       } catch (const std::exception& e) {
         if (s.source == SummarySource::summary) throw;
-        stop = std::string("the chunk at offset ") + std::to_string(pos) + " is corrupt (" + e.what() + ")";
+        stop = std::string("the chunk at offset ") + std::to_string(pos) + " is corrupt (" +
+               e.what() + ")";
         break;
       }
     } else {
@@ -293,7 +335,8 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
     s.readable_bytes = pos;
     s.statistics.schema_count = static_cast<std::uint16_t>(s.schemas.size());
     s.statistics.channel_count = static_cast<std::uint32_t>(s.channels.size());
-    if (!stop.empty()) s.recovery_reason += "; scan stopped at byte " + std::to_string(pos) + ": " + stop;
+    if (!stop.empty())
+      s.recovery_reason += "; scan stopped at byte " + std::to_string(pos) + ": " + stop;
   }
 }
 

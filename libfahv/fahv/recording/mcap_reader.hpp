@@ -35,12 +35,12 @@ struct McapSummary {
   std::string library;
   std::map<std::uint16_t, Schema> schemas;
   std::map<std::uint16_t, Channel> channels;
-  Statistics statistics;                            // counts, time range, chunk count
+  Statistics statistics;                                    // counts, time range, chunk count
   std::map<std::string, std::uint32_t> chunk_compressions;  // "zstd"/"lz4"/"" -> chunks
   SummarySource source = SummarySource::summary;
-  std::string recovery_reason;                      // why the footer/summary was not used
+  std::string recovery_reason;  // why the footer/summary was not used
   std::uint64_t file_size = 0;
-  std::uint64_t readable_bytes = 0;                 // recovery: end of the last complete record
+  std::uint64_t readable_bytes = 0;  // recovery: end of the last complete record
 };
 
 enum class ReadMode { automatic, force_recovery };

@@ -36,7 +36,9 @@ void put_channel(ByteWriter& w, const Channel& c) {
   }
 }
 
-std::size_t schema_size(const Schema& s) { return 2 + 12 + s.name.size() + s.encoding.size() + s.data.size(); }
+std::size_t schema_size(const Schema& s) {
+  return 2 + 12 + s.name.size() + s.encoding.size() + s.data.size();
+}
 std::size_t channel_size(const Channel& c) {
   std::size_t n = 4 + 12 + c.topic.size() + c.message_encoding.size();
   for (const auto& [k, v] : c.metadata) n += 8 + k.size() + v.size();
@@ -45,7 +47,8 @@ std::size_t channel_size(const Channel& c) {
 
 }  // namespace
 
-void McapWriter::append_record_prefix(std::vector<std::byte>& out, Opcode op, std::uint64_t length) {
+void McapWriter::append_record_prefix(std::vector<std::byte>& out, Opcode op,
+                                      std::uint64_t length) {
   ByteWriter w(out);
   w.put<std::uint8_t>(static_cast<std::uint8_t>(op));
   w.put<std::uint64_t>(length);
@@ -57,7 +60,8 @@ McapWriter::McapWriter(std::filesystem::path path, McapWriterOptions options)
   int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (options_.overwrite ? O_TRUNC : O_EXCL);
   fd_ = ::open(path_.c_str(), flags, 0644);
   if (fd_ < 0)
-    throw McapError("Cannot create the MCAP file '" + path_.string() + "': " + std::strerror(errno) +
+    throw McapError("Cannot create the MCAP file '" + path_.string() +
+                    "': " + std::strerror(errno) +
                     (errno == EEXIST ? " (set McapWriterOptions::overwrite to replace it)." : "."));
   out_.clear();
   ByteWriter w(out_);
@@ -84,10 +88,12 @@ McapWriter::~McapWriter() {
 }
 
 void McapWriter::require_open(const char* what) const {
-  if (fd_ < 0) throw McapError(std::string("Cannot ") + what + ": the MCAP file '" + path_.string() + "' is closed.");
+  if (fd_ < 0)
+    throw McapError(std::string("Cannot ") + what + ": the MCAP file '" + path_.string() +
+                    "' is closed.");
   if (failed_)
-    throw McapError(std::string("Cannot ") + what + ": an earlier write to the MCAP file '" + path_.string() +
-                    "' failed.");
+    throw McapError(std::string("Cannot ") + what + ": an earlier write to the MCAP file '" +
+                    path_.string() + "' failed.");
 }
 
 void McapWriter::write_out(const std::vector<std::byte>& bytes, const char* what) {
@@ -103,8 +109,8 @@ void McapWriter::write_out(const std::vector<std::byte>& bytes, const char* what
         ::lseek(fd_, static_cast<off_t>(offset_), SEEK_SET);
       }
       throw McapError("Cannot write " + std::string(what) + " (" + std::to_string(bytes.size()) +
-                      " bytes at offset " + std::to_string(offset_) + ") to the MCAP file '" + path_.string() +
-                      "': " + std::strerror(err) + ".");
+                      " bytes at offset " + std::to_string(offset_) + ") to the MCAP file '" +
+                      path_.string() + "': " + std::strerror(err) + ".");
     }
     done += static_cast<std::size_t>(n);
   }
@@ -112,7 +118,8 @@ void McapWriter::write_out(const std::vector<std::byte>& bytes, const char* what
   offset_ += bytes.size();
 }
 
-std::uint16_t McapWriter::add_schema(const std::string& name, const std::string& encoding, const std::string& data) {
+std::uint16_t McapWriter::add_schema(const std::string& name, const std::string& encoding,
+                                     const std::string& data) {
   require_open("add a schema");
   if (schemas_.size() >= std::numeric_limits<std::uint16_t>::max() - 1)
     throw McapError("Too many schemas for the MCAP file '" + path_.string() + "'.");
@@ -131,11 +138,12 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
                                       const std::map<std::string, std::string>& metadata) {
   require_open("add a channel");
   if (schema_id > schemas_.size())
-    throw McapError("Cannot add channel '" + topic + "' to the MCAP file '" + path_.string() + "': schema id " +
-                    std::to_string(schema_id) + " was never added.");
+    throw McapError("Cannot add channel '" + topic + "' to the MCAP file '" + path_.string() +
+                    "': schema id " + std::to_string(schema_id) + " was never added.");
   if (channels_.size() >= std::numeric_limits<std::uint16_t>::max() - 1)
     throw McapError("Too many channels for the MCAP file '" + path_.string() + "'.");
-  Channel c{static_cast<std::uint16_t>(channels_.size() + 1), schema_id, topic, message_encoding, metadata};
+  Channel c{static_cast<std::uint16_t>(channels_.size() + 1), schema_id, topic, message_encoding,
+            metadata};
   out_.clear();
   append_record_prefix(out_, Opcode::channel, channel_size(c));
   ByteWriter w(out_);
@@ -150,8 +158,8 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
                        std::uint64_t publish_time_ns, std::span<const std::byte> data) {
   require_open("write a message");
   if (channel_id == 0 || channel_id > channels_.size())
-    throw McapError("Cannot write a message to the MCAP file '" + path_.string() + "': channel id " +
-                    std::to_string(channel_id) + " was never added.");
+    throw McapError("Cannot write a message to the MCAP file '" + path_.string() +
+                    "': channel id " + std::to_string(channel_id) + " was never added.");
   if (chunk_messages_ > 0 && options_.max_chunk_duration_ns > 0 &&
       log_time_ns >= chunk_start_ + options_.max_chunk_duration_ns)
     flush_chunk();
@@ -251,7 +259,11 @@ void McapWriter::close() {
     w.put<std::uint32_t>(data_crc_);
 
     const std::uint64_t summary_start = offset_ + out_.size();
-    struct Group { Opcode op; std::uint64_t start; std::uint64_t length; };
+    struct Group {
+      Opcode op;
+      std::uint64_t start;
+      std::uint64_t length;
+    };
     std::vector<Group> groups;
     auto begin_group = [&](Opcode op) { groups.push_back({op, offset_ + out_.size(), 0}); };
     auto end_group = [&] { groups.back().length = offset_ + out_.size() - groups.back().start; };
@@ -294,8 +306,9 @@ void McapWriter::close() {
     if (!chunk_indexes_.empty()) {
       begin_group(Opcode::chunk_index);
       for (const auto& ci : chunk_indexes_) {
-        append_record_prefix(out_, Opcode::chunk_index,
-                             8 * 4 + 4 + 10 * ci.message_index_offsets.size() + 8 + 4 + ci.compression.size() + 16);
+        append_record_prefix(
+            out_, Opcode::chunk_index,
+            8 * 4 + 4 + 10 * ci.message_index_offsets.size() + 8 + 4 + ci.compression.size() + 16);
         w.put<std::uint64_t>(ci.message_start_time);
         w.put<std::uint64_t>(ci.message_end_time);
         w.put<std::uint64_t>(ci.chunk_start_offset);
@@ -336,7 +349,8 @@ void McapWriter::close() {
   const int rc = ::close(fd_);
   fd_ = -1;
   if (rc != 0)
-    throw McapError("Cannot close the MCAP file '" + path_.string() + "': " + std::strerror(errno) + ".");
+    throw McapError("Cannot close the MCAP file '" + path_.string() + "': " + std::strerror(errno) +
+                    ".");
 }
 
 }  // namespace fahv::recording

@@ -36,10 +36,11 @@ struct McapWriterOptions {
   std::string profile = "ros2";
   std::string library = "fahvsim-recording 0.1";
   Compression compression = Compression::zstd;
-  int compression_level = 1;                   // zstd level; 1 is cheap and still ~5x on PlantState
-  std::size_t chunk_size = 256 * 1024;         // flush a chunk once its uncompressed records reach this
-  std::uint64_t max_chunk_duration_ns = 0;     // also flush when a message is this much later than the chunk's first (0: off)
-  bool overwrite = false;                      // false: refuse to replace an existing file
+  int compression_level = 1;            // zstd level; 1 is cheap and still ~5x on PlantState
+  std::size_t chunk_size = 256 * 1024;  // flush a chunk once its uncompressed records reach this
+  std::uint64_t max_chunk_duration_ns =
+      0;  // also flush when a message is this much later than the chunk's first (0: off)
+  bool overwrite = false;  // false: refuse to replace an existing file
 };
 
 class McapWriter {
@@ -50,13 +51,15 @@ class McapWriter {
   McapWriter& operator=(const McapWriter&) = delete;
 
   // Returns the new schema id (1, 2, ...). encoding e.g. "ros2msg".
-  std::uint16_t add_schema(const std::string& name, const std::string& encoding, const std::string& data);
+  std::uint16_t add_schema(const std::string& name, const std::string& encoding,
+                           const std::string& data);
   // Returns the new channel id (1, 2, ...). schema_id 0 means no schema.
-  std::uint16_t add_channel(std::uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
+  std::uint16_t add_channel(std::uint16_t schema_id, const std::string& topic,
+                            const std::string& message_encoding,
                             const std::map<std::string, std::string>& metadata = {});
   // data: the serialized message (for cdr, with its 4-byte encapsulation header).
-  void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
-             std::span<const std::byte> data);
+  void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
+             std::uint64_t publish_time_ns, std::span<const std::byte> data);
   // Writes the open chunk (if it holds any message) and its message indexes.
   void flush_chunk();
   // Writes the rest of the file. Idempotent.
@@ -74,8 +77,8 @@ class McapWriter {
   McapWriterOptions options_;
   int fd_ = -1;
   bool failed_ = false;
-  std::uint64_t offset_ = 0;      // bytes in the file (all complete records)
-  std::uint32_t data_crc_ = 0;    // CRC of everything written before DataEnd
+  std::uint64_t offset_ = 0;    // bytes in the file (all complete records)
+  std::uint32_t data_crc_ = 0;  // CRC of everything written before DataEnd
 
   std::vector<Schema> schemas_;
   std::vector<Channel> channels_;
@@ -84,7 +87,8 @@ class McapWriter {
 
   // The open chunk.
   std::vector<std::byte> chunk_;  // uncompressed records
-  std::map<std::uint16_t, std::vector<std::uint64_t>> chunk_index_;  // channel -> (log_time, offset) pairs
+  std::map<std::uint16_t, std::vector<std::uint64_t>>
+      chunk_index_;  // channel -> (log_time, offset) pairs
   std::uint64_t chunk_start_ = 0;
   std::uint64_t chunk_end_ = 0;
   std::size_t chunk_messages_ = 0;

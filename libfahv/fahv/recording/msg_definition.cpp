@@ -15,14 +15,18 @@ std::string_view trim_whitespace(std::string_view s) {
 
 namespace {
 
-std::string_view trim(std::string_view s) { return trim_whitespace(s); }
+std::string_view trim(std::string_view s) {
+  return trim_whitespace(s);
+}
 
 Primitive primitive_of(std::string_view t) {
   static const std::map<std::string_view, Primitive> kTypes = {
-      {"bool", Primitive::bool_},     {"byte", Primitive::byte_},     {"char", Primitive::char_},
-      {"int8", Primitive::int8},      {"uint8", Primitive::uint8},    {"int16", Primitive::int16},
-      {"uint16", Primitive::uint16},  {"int32", Primitive::int32},    {"uint32", Primitive::uint32},
-      {"int64", Primitive::int64},    {"uint64", Primitive::uint64},  {"float32", Primitive::float32},
+      {"bool", Primitive::bool_},      {"byte", Primitive::byte_},
+      {"char", Primitive::char_},      {"int8", Primitive::int8},
+      {"uint8", Primitive::uint8},     {"int16", Primitive::int16},
+      {"uint16", Primitive::uint16},   {"int32", Primitive::int32},
+      {"uint32", Primitive::uint32},   {"int64", Primitive::int64},
+      {"uint64", Primitive::uint64},   {"float32", Primitive::float32},
       {"float64", Primitive::float64}, {"string", Primitive::string}};
   const auto it = kTypes.find(t);
   return it == kTypes.end() ? Primitive::none : it->second;
@@ -40,7 +44,8 @@ std::size_t parse_size(std::string_view s, const std::string& where) {
 
 const MsgDef& MsgDefinitions::get(const std::string& name) const {
   const auto it = types.find(name);
-  if (it == types.end()) throw MsgParseError("The message definition of type '" + name + "' is missing.");
+  if (it == types.end())
+    throw MsgParseError("The message definition of type '" + name + "' is missing.");
   return it->second;
 }
 
@@ -67,7 +72,8 @@ MsgDef parse_msg(std::string_view type_name, std::string_view text) {
     std::string_view line = text.substr(0, nl);
     text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
     ++line_no;
-    const std::string where = "In the definition of '" + std::string(type_name) + "', line " + std::to_string(line_no);
+    const std::string where =
+        "In the definition of '" + std::string(type_name) + "', line " + std::to_string(line_no);
     std::string comment;
     const auto hash = line.find('#');
     if (hash != std::string_view::npos) {
@@ -77,19 +83,22 @@ MsgDef parse_msg(std::string_view type_name, std::string_view text) {
     line = trim(line);
     if (line.empty()) continue;
     const auto sp = line.find_first_of(" \t");
-    if (sp == std::string_view::npos) throw MsgParseError(where + ": a field needs a type and a name.");
+    if (sp == std::string_view::npos)
+      throw MsgParseError(where + ": a field needs a type and a name.");
     std::string_view type = line.substr(0, sp);
     std::string_view rest = trim(line.substr(sp));
     const auto sp2 = rest.find_first_of(" \t=");
     std::string_view name = rest.substr(0, sp2);
-    if (sp2 != std::string_view::npos && trim(rest.substr(sp2)).starts_with('=')) continue;  // constant
+    if (sp2 != std::string_view::npos && trim(rest.substr(sp2)).starts_with('='))
+      continue;  // constant
     if (name.find('=') != std::string_view::npos) continue;
 
     FieldDef f;
     f.name = std::string(name);
     f.comment = std::move(comment);
     if (const auto br = type.find('['); br != std::string_view::npos) {
-      if (!type.ends_with(']')) throw MsgParseError(where + ": '" + std::string(type) + "' has an unclosed '['.");
+      if (!type.ends_with(']'))
+        throw MsgParseError(where + ": '" + std::string(type) + "' has an unclosed '['.");
       std::string_view inside = type.substr(br + 1, type.size() - br - 2);
       type = type.substr(0, br);
       if (inside.empty()) {
@@ -102,7 +111,8 @@ MsgDef parse_msg(std::string_view type_name, std::string_view text) {
         f.array_size = parse_size(inside, where);
       }
     }
-    if (const auto le = type.find("<="); le != std::string_view::npos) type = type.substr(0, le);  // string<=N
+    if (const auto le = type.find("<="); le != std::string_view::npos)
+      type = type.substr(0, le);  // string<=N
     if (type == "wstring") throw MsgParseError(where + ": wstring fields are not supported.");
     f.primitive = primitive_of(type);
     if (f.primitive == Primitive::none) f.complex = normalize_type_name(type, pkg);
@@ -137,23 +147,26 @@ MsgDefinitions parse_ros2msg_schema(std::string_view root_type, std::string_view
     const auto nl = sec.find('\n');
     const std::string_view head = trim(sec.substr(0, nl));
     if (!head.starts_with("MSG:"))
-      throw MsgParseError("Section " + std::to_string(i + 1) + " of the schema of '" + std::string(root_type) +
-                          "' does not start with 'MSG: pkg/msg/Type'.");
+      throw MsgParseError("Section " + std::to_string(i + 1) + " of the schema of '" +
+                          std::string(root_type) + "' does not start with 'MSG: pkg/msg/Type'.");
     const std::string name(trim(head.substr(4)));
-    MsgDef d = parse_msg(name, nl == std::string_view::npos ? std::string_view() : sec.substr(nl + 1));
+    MsgDef d =
+        parse_msg(name, nl == std::string_view::npos ? std::string_view() : sec.substr(nl + 1));
     defs.types[d.name] = std::move(d);
   }
   // Every complex field must resolve.
   for (const auto& [n, d] : defs.types)
     for (const auto& f : d.fields)
       if (f.primitive == Primitive::none && defs.types.find(f.complex) == defs.types.end())
-        throw MsgParseError("The schema of '" + std::string(root_type) + "' uses type '" + f.complex +
-                            "' (field '" + f.name + "' of '" + n + "') but does not define it.");
+        throw MsgParseError("The schema of '" + std::string(root_type) + "' uses type '" +
+                            f.complex + "' (field '" + f.name + "' of '" + n +
+                            "') but does not define it.");
   // No recursion through complex fields.
   std::set<std::string> visiting;
   std::function<void(const std::string&)> visit = [&](const std::string& t) {
     if (!visiting.insert(t).second)
-      throw MsgParseError("The schema of '" + std::string(root_type) + "' is recursive through '" + t + "'.");
+      throw MsgParseError("The schema of '" + std::string(root_type) + "' is recursive through '" +
+                          t + "'.");
     for (const auto& f : defs.types.at(t).fields)
       if (f.primitive == Primitive::none) visit(f.complex);
     visiting.erase(t);

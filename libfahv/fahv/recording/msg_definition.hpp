@@ -17,13 +17,28 @@ namespace fahv::recording {
 /// s without leading and trailing white space.
 std::string_view trim_whitespace(std::string_view s);
 
-
 class MsgParseError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-enum class Primitive { none, bool_, byte_, char_, int8, uint8, int16, uint16, int32, uint32, int64, uint64, float32, float64, string };
+enum class Primitive {
+  none,
+  bool_,
+  byte_,
+  char_,
+  int8,
+  uint8,
+  int16,
+  uint16,
+  int32,
+  uint32,
+  int64,
+  uint64,
+  float32,
+  float64,
+  string
+};
 
 enum class ArrayKind { none, fixed, bounded, unbounded };
 
@@ -32,8 +47,8 @@ struct FieldDef {
   Primitive primitive = Primitive::none;  // none: complex type
   std::string complex;                    // normalized "pkg/Type" when primitive == none
   ArrayKind array = ArrayKind::none;
-  std::size_t array_size = 0;             // fixed size, or the bound of a bounded sequence
-  std::string comment;                    // trailing comment text, '#' and spaces removed
+  std::size_t array_size = 0;  // fixed size, or the bound of a bounded sequence
+  std::string comment;         // trailing comment text, '#' and spaces removed
 };
 
 struct MsgDef {
@@ -42,8 +57,8 @@ struct MsgDef {
 };
 
 struct MsgDefinitions {
-  std::string root;                    // normalized root type name
-  std::map<std::string, MsgDef> types; // by normalized name, root included
+  std::string root;                     // normalized root type name
+  std::map<std::string, MsgDef> types;  // by normalized name, root included
   const MsgDef& get(const std::string& name) const;
 };
 

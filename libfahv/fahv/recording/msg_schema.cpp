@@ -17,8 +17,8 @@ std::string read_msg_file(const std::filesystem::path& idl_dir, const std::strin
       idl_dir / normalized.substr(0, slash) / "msg" / (normalized.substr(slash + 1) + ".msg");
   std::ifstream in(file, std::ios::binary);
   if (!in)
-    throw std::runtime_error("Cannot read the message definition '" + file.string() + "' of type '" + normalized +
-                             "'.");
+    throw std::runtime_error("Cannot read the message definition '" + file.string() +
+                             "' of type '" + normalized + "'.");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -31,12 +31,15 @@ std::string full_name(const std::string& normalized) {
 
 }  // namespace
 
-std::filesystem::path default_idl_dir() { return FAHV_IDL_DIR; }
+std::filesystem::path default_idl_dir() {
+  return FAHV_IDL_DIR;
+}
 
 std::string build_ros2msg_schema(const std::filesystem::path& idl_dir, std::string_view type_name) {
   const std::string root = normalize_type_name(type_name, package_of(type_name));
   if (root.find('/') == 0 || package_of(type_name).empty())
-    throw std::runtime_error("The type name '" + std::string(type_name) + "' needs a package: pkg/msg/Type.");
+    throw std::runtime_error("The type name '" + std::string(type_name) +
+                             "' needs a package: pkg/msg/Type.");
   std::string out = read_msg_file(idl_dir, root);
   std::set<std::string> seen{root};
   std::vector<std::string> order;

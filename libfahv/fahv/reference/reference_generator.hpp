@@ -22,10 +22,10 @@ using Vector2 = Eigen::Matrix<double, 2, 1>;
 /// One reference sample, in absolute units (trim added back).
 struct ReferenceSample {
   std::uint64_t step = 0;
-  double t = 0.0;          ///< s
-  Vector2 r;               ///< V_ref ft/s, h_ref ft (prefilter outputs)
-  model::State xm;         ///< reference-model state, absolute
-  Vector2 command;         ///< raw commands before the prefilter: V_cmd ft/s, h_cmd ft
+  double t = 0.0;   ///< s
+  Vector2 r;        ///< V_ref ft/s, h_ref ft (prefilter outputs)
+  model::State xm;  ///< reference-model state, absolute
+  Vector2 command;  ///< raw commands before the prefilter: V_cmd ft/s, h_cmd ft
 };
 
 struct ReferenceModel {

@@ -2,7 +2,9 @@
 
 namespace fahv::reference {
 
-const char* case_name(Case c) { return c == Case::kCase1 ? "case1" : "case2"; }
+const char* case_name(Case c) {
+  return c == Case::kCase1 ? "case1" : "case2";
+}
 
 ReferenceSettings load_reference_settings(const config::Section& section) {
   ReferenceSettings s;
@@ -20,7 +22,8 @@ ReferenceSettings load_reference_settings(const config::Section& section) {
   s.case2_step_h_ft = c2.number("step_h_ft");
   c2.finish();
   const auto sub = section.integer_or("substeps", 0);
-  if (sub < 0 || sub > 1000) section.fail("substeps", std::to_string(sub), "an integer in [0, 1000]");
+  if (sub < 0 || sub > 1000)
+    section.fail("substeps", std::to_string(sub), "an integer in [0, 1000]");
   s.substeps = static_cast<int>(sub);
   section.finish();
   return s;

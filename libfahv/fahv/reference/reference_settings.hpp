@@ -12,12 +12,12 @@ enum class Case {
 
 struct ReferenceSettings {
   Case which = Case::kCase1;
-  double prefilter_zeta = 0.95;         ///< -, H(s) = wn^2/(s^2 + 2 zeta wn s + wn^2)
+  double prefilter_zeta = 0.95;  ///< -, H(s) = wn^2/(s^2 + 2 zeta wn s + wn^2)
   double prefilter_omega_n_rad_s = 0.03;
-  double case1_climb_ft = 10000.0;      ///< h command step, ft
-  double case1_qbar_psf = 2000.0;       ///< dynamic pressure held in Case I, lbf/ft^2
-  double case2_step_V_ft_s = 1000.0;    ///< V command step, ft/s
-  double case2_step_h_ft = 10000.0;     ///< h command step, ft
+  double case1_climb_ft = 10000.0;    ///< h command step, ft
+  double case1_qbar_psf = 2000.0;     ///< dynamic pressure held in Case I, lbf/ft^2
+  double case2_step_V_ft_s = 1000.0;  ///< V command step, ft/s
+  double case2_step_h_ft = 10000.0;   ///< h command step, ft
   int substeps = 0;  ///< RK4 sub-steps per control period; 0 = from the fastest eig(Am)
 };
 

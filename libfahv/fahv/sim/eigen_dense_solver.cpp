@@ -1,11 +1,11 @@
 #include "fahv/sim/eigen_dense_solver.hpp"
 
-#include <memory>
-#include <new>
-
-#include <Eigen/Dense>
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>
+
+#include <Eigen/Dense>
+#include <memory>
+#include <new>
 
 #include "fahv/model/state.hpp"
 
@@ -20,18 +20,26 @@ struct Content {
   sunindextype last_flag = 0;
 };
 
-Content& content(SUNLinearSolver s) { return *static_cast<Content*>(s->content); }
+Content& content(SUNLinearSolver s) {
+  return *static_cast<Content*>(s->content);
+}
 
-SUNLinearSolver_Type get_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-SUNLinearSolver_ID get_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+SUNLinearSolver_Type get_type(SUNLinearSolver) {
+  return SUNLINEARSOLVER_DIRECT;
+}
+SUNLinearSolver_ID get_id(SUNLinearSolver) {
+  return SUNLINEARSOLVER_CUSTOM;
+}
 
 int setup(SUNLinearSolver s, SUNMatrix A) {
   Content& c = content(s);
-  if (SUNDenseMatrix_Rows(A) != model::kNumStates || SUNDenseMatrix_Columns(A) != model::kNumStates) {
+  if (SUNDenseMatrix_Rows(A) != model::kNumStates ||
+      SUNDenseMatrix_Columns(A) != model::kNumStates) {
     c.last_flag = SUNLS_ILL_INPUT;
     return SUNLS_ILL_INPUT;
   }
-  c.lu.compute(Eigen::Map<const Matrix>(SUNDenseMatrix_Data(A)));  // column-major, as Eigen's default
+  c.lu.compute(
+      Eigen::Map<const Matrix>(SUNDenseMatrix_Data(A)));  // column-major, as Eigen's default
   // A zero pivot: singular (SUNLinSol_Dense reports the 1-based column).
   const auto diag = c.lu.matrixLU().diagonal();
   for (Eigen::Index i = 0; i < diag.size(); ++i) {
@@ -46,12 +54,15 @@ int setup(SUNLinearSolver s, SUNMatrix A) {
 
 int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
   Content& c = content(s);
-  Eigen::Map<Vector>(N_VGetArrayPointer(x)) = c.lu.solve(Eigen::Map<const Vector>(N_VGetArrayPointer(b)));
+  Eigen::Map<Vector>(N_VGetArrayPointer(x)) =
+      c.lu.solve(Eigen::Map<const Vector>(N_VGetArrayPointer(b)));
   c.last_flag = SUNLS_SUCCESS;
   return SUNLS_SUCCESS;
 }
 
-sunindextype last_flag(SUNLinearSolver s) { return content(s).last_flag; }
+sunindextype last_flag(SUNLinearSolver s) {
+  return content(s).last_flag;
+}
 
 int free_solver(SUNLinearSolver s) {
   if (s == nullptr) return SUNLS_SUCCESS;

@@ -38,8 +38,8 @@ struct PlantIntegrator::Impl {
     auto* self = static_cast<Impl*>(user);
     const model::State x = view(yv);
     try {
-      const model::State f = model::state_derivative(self->params, x, self->u) +
-                             self->disturbance.evaluate(t);
+      const model::State f =
+          model::state_derivative(self->params, x, self->u) + self->disturbance.evaluate(t);
       Eigen::Map<model::State>(N_VGetArrayPointer(ydot)) = f;
     } catch (const model::ModelDomainError& e) {
       self->failure = e.what();
@@ -138,9 +138,9 @@ const model::State& PlantIntegrator::advance(const model::Input& u, double t1) {
   sunrealtype t_reached = t_;
   const int flag = CVode(s.cvode, t1, s.y, &t_reached, CV_NORMAL);
   if (flag < 0) {
-    std::string why = !s.failure.empty() ? s.failure
-                                         : std::string("CVODE returned ") +
-                                               CVodeGetReturnFlagName(flag);
+    std::string why = !s.failure.empty()
+                          ? s.failure
+                          : std::string("CVODE returned ") + CVodeGetReturnFlagName(flag);
     char buf[96];
     std::snprintf(buf, sizeof buf, "integration from t = %.6f s to %.6f s failed: ", t_, t1);
     throw IntegrationError(buf + why);
@@ -157,6 +157,8 @@ const model::State& PlantIntegrator::advance(const model::Input& u, double t1) {
   return x_;
 }
 
-IntegratorStats PlantIntegrator::stats() const { return impl_->total; }
+IntegratorStats PlantIntegrator::stats() const {
+  return impl_->total;
+}
 
 }  // namespace fahv::sim

@@ -20,9 +20,9 @@ namespace fahv::sim {
 struct CvodeSettings {
   double rtol = 1e-8;  ///< relative tolerance
   /// Absolute tolerance per state, in the state's unit (ft, ft/s, rad, ...).
-  model::State atol = (model::State() << 1e-7, 1e-9, 1e-12, 1e-12, 1e-12, 1e-10, 1e-9, 1e-10, 1e-9)
-                          .finished();
-  long max_steps = 20000;  ///< per control period
+  model::State atol =
+      (model::State() << 1e-7, 1e-9, 1e-12, 1e-12, 1e-12, 1e-10, 1e-9, 1e-10, 1e-9).finished();
+  long max_steps = 20000;   ///< per control period
   double max_step_s = 0.0;  ///< 0: unlimited
 };
 
@@ -33,9 +33,9 @@ class IntegrationError : public std::runtime_error {
 };
 
 struct IntegratorStats {
-  long steps = 0;        ///< internal CVODE steps, cumulative
-  long rhs_evals = 0;    ///< right-hand side evaluations, cumulative
-  long jac_evals = 0;    ///< Jacobian evaluations, cumulative
+  long steps = 0;      ///< internal CVODE steps, cumulative
+  long rhs_evals = 0;  ///< right-hand side evaluations, cumulative
+  long jac_evals = 0;  ///< Jacobian evaluations, cumulative
 };
 
 class PlantIntegrator {

@@ -22,7 +22,8 @@ Vec read_named_positive(const config::Section& parent, const std::string& key,
                         const std::array<std::string_view, N>& names) {
   const config::Section s = parent.section(key);
   Vec out;
-  for (std::size_t i = 0; i < N; ++i) out(static_cast<Eigen::Index>(i)) = s.positive(std::string(names[i]));
+  for (std::size_t i = 0; i < N; ++i)
+    out(static_cast<Eigen::Index>(i)) = s.positive(std::string(names[i]));
   s.finish();
   return out;
 }
@@ -61,16 +62,18 @@ DesignConfig load_design_config(const config::Section& root) {
   }
   {  // scaling: x_bar = x ./ Dx, u_bar = u ./ Du
     const config::Section s = root.section("scaling");
-    d.state_scale = read_named_positive<model::kNumStates, model::State>(s, "state", model::kStateNames);
-    d.input_scale = read_named_positive<model::kNumInputs, model::Input>(s, "input", model::kInputNames);
+    d.state_scale =
+        read_named_positive<model::kNumStates, model::State>(s, "state", model::kStateNames);
+    d.input_scale =
+        read_named_positive<model::kNumInputs, model::Input>(s, "input", model::kInputNames);
     s.finish();
   }
   {  // LQR weights in scaled coordinates (method.md §4)
     const config::Section s = root.section("lqr");
-    d.lqr_state_weight =
-        read_named_positive<model::kNumStates, model::State>(s, "state_weights", model::kStateNames);
-    d.lqr_input_weight =
-        read_named_positive<model::kNumInputs, model::Input>(s, "input_weights", model::kInputNames);
+    d.lqr_state_weight = read_named_positive<model::kNumStates, model::State>(s, "state_weights",
+                                                                              model::kStateNames);
+    d.lqr_input_weight = read_named_positive<model::kNumInputs, model::Input>(s, "input_weights",
+                                                                              model::kInputNames);
     s.finish();
   }
   {  // Theorem 1 (method.md §5)

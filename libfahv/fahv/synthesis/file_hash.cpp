@@ -1,13 +1,13 @@
 #include "fahv/synthesis/file_hash.hpp"
 
+#include <openssl/evp.h>
+
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <vector>
-
-#include <openssl/evp.h>
 
 namespace fahv::synthesis {
 

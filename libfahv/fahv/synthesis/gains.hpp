@@ -6,11 +6,10 @@
 // ||psi|| <= r ||e|| and of the control law (Eq. 24) are taken.
 #pragma once
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <map>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "fahv/model/state.hpp"
 
@@ -18,15 +17,15 @@ namespace fahv::synthesis {
 
 inline constexpr const char* kGainsSchema = "fahvsim.gains/1";
 
-using SurfaceMatrix = Eigen::Matrix<double, model::kNumInputs, model::kNumStates>;  // 2x9
+using SurfaceMatrix = Eigen::Matrix<double, model::kNumInputs, model::kNumStates>;   // 2x9
 using FeedbackMatrix = Eigen::Matrix<double, model::kNumInputs, model::kNumStates>;  // 2x9
 using InputSquare = Eigen::Matrix<double, model::kNumInputs, model::kNumInputs>;     // 2x2
 
 struct Gains {
   // --- provenance ---------------------------------------------------------
   std::string schema = kGainsSchema;
-  std::string created_utc;                      ///< ISO 8601
-  std::map<std::string, std::string> inputs;    ///< e.g. vehicle_file, vehicle_sha256, design_sha256
+  std::string created_utc;                    ///< ISO 8601
+  std::map<std::string, std::string> inputs;  ///< e.g. vehicle_file, vehicle_sha256, design_sha256
   std::map<std::string, std::string> statuses;  ///< solver statuses, e.g. trim: "Solve_Succeeded"
   std::map<std::string, double> checks;         ///< every verification value, by name
 
@@ -51,13 +50,13 @@ struct Gains {
 
   // --- sliding surface and Theorem 1 (Eq. 9-16) ---------------------------
   model::StateMatrix P = model::StateMatrix::Zero();  ///< P > 0, physical units
-  double mu = 0.0;                  ///< 1/epsilon of the LMI
-  double r = 0.0;                   ///< robustness bound used for P
-  double r_margin = 0.0;            ///< largest feasible r (bisection)
-  SurfaceMatrix S = SurfaceMatrix::Zero();       ///< S = B^T P^-1, s = S e
-  InputSquare SB_inv = InputSquare::Zero();      ///< (S B)^-1
+  double mu = 0.0;                                    ///< 1/epsilon of the LMI
+  double r = 0.0;                                     ///< robustness bound used for P
+  double r_margin = 0.0;                              ///< largest feasible r (bisection)
+  SurfaceMatrix S = SurfaceMatrix::Zero();            ///< S = B^T P^-1, s = S e
+  InputSquare SB_inv = InputSquare::Zero();           ///< (S B)^-1
   SurfaceMatrix SB_inv_S_Am = SurfaceMatrix::Zero();  ///< (S B)^-1 S Am
-  double S_norm = 0.0;              ///< ||S diag(state_scale)||_2, the scaled norm
+  double S_norm = 0.0;  ///< ||S diag(state_scale)||_2, the scaled norm
 
   // --- adaptive law (Eq. 24-25) -------------------------------------------
   double q = 0.0;      ///< adaptive gain of d(rho_hat)/dt = q ||s|| ||S|| ||e||

@@ -1,5 +1,7 @@
 // write_gains / read_gains (gains.hpp): one YAML file, schema fahvsim.gains/1,
 // every number at %.17g so that reading gives back the same bits.
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -7,8 +9,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
-
-#include <unistd.h>
 
 #include "fahv/config/yaml_reader.hpp"
 #include "fahv/synthesis/gains.hpp"
@@ -33,7 +33,8 @@ std::string quoted(const std::string& s) {
       out += "\\n";
     } else if (static_cast<unsigned char>(c) < 0x20) {
       char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      std::snprintf(buf, sizeof buf, "\\x%02x",
+                    static_cast<unsigned>(static_cast<unsigned char>(c)));
       out += buf;
     } else {
       out += c;
@@ -61,7 +62,8 @@ void put_matrix(std::ostream& os, const std::string& key, const Eigen::MatrixBas
   }
 }
 
-void put_map(std::ostream& os, const std::string& key, const std::map<std::string, std::string>& m) {
+void put_map(std::ostream& os, const std::string& key,
+             const std::map<std::string, std::string>& m) {
   os << key << ":" << (m.empty() ? " {}" : "") << "\n";
   for (const auto& [k, v] : m) os << "  " << quoted(k) << ": " << quoted(v) << "\n";
 }
@@ -101,7 +103,8 @@ void write_gains(const Gains& g, const std::filesystem::path& file) {
   put_map(os, "statuses", g.statuses);
   os << "checks:" << (g.checks.empty() ? " {}" : "") << "\n";
   for (const auto& [k, v] : g.checks) os << "  " << quoted(k) << ": " << num(v) << "\n";
-  put_vector(os, "x_trim", g.x_trim, "h ft, V ft/s, alpha rad, theta rad, Q rad/s, eta1, eta1_dot 1/s, eta2, eta2_dot 1/s");
+  put_vector(os, "x_trim", g.x_trim,
+             "h ft, V ft/s, alpha rad, theta rad, Q rad/s, eta1, eta1_dot 1/s, eta2, eta2_dot 1/s");
   put_vector(os, "u_trim", g.u_trim, "Phi -, delta_e rad");
   put_vector(os, "state_scale", g.state_scale, "Dx diagonal, units of the states");
   put_vector(os, "input_scale", g.input_scale, "Du diagonal, units of the inputs");
@@ -128,9 +131,8 @@ void write_gains(const Gains& g, const std::filesystem::path& file) {
   const std::filesystem::path dir =
       file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
   std::random_device rd;
-  const std::filesystem::path tmp =
-      dir / ("." + file.filename().string() + ".tmp." + std::to_string(getpid()) + "." +
-             std::to_string(rd()));
+  const std::filesystem::path tmp = dir / ("." + file.filename().string() + ".tmp." +
+                                           std::to_string(getpid()) + "." + std::to_string(rd()));
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw std::runtime_error(tmp.string() + ": cannot create temporary gains file");
@@ -145,8 +147,8 @@ void write_gains(const Gains& g, const std::filesystem::path& file) {
   std::filesystem::rename(tmp, file, ec);
   if (ec) {
     std::filesystem::remove(tmp);
-    throw std::runtime_error(file.string() + ": cannot rename the temporary file into place: " +
-                             ec.message());
+    throw std::runtime_error(file.string() +
+                             ": cannot rename the temporary file into place: " + ec.message());
   }
 }
 

@@ -1,10 +1,9 @@
 #include "fahv/synthesis/linear_system.hpp"
 
-#include <cmath>
-#include <limits>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <cmath>
+#include <limits>
 
 #include "fahv/model/vehicle_model.hpp"
 
@@ -38,7 +37,8 @@ ControllabilityReport check_controllability(const model::StateMatrix& A_bar,
     blk = An * blk;
   }
   rep.krylov_singular_values = Eigen::JacobiSVD<Eigen::MatrixXd>(K).singularValues();
-  const double tol_k = n * n * m * std::numeric_limits<double>::epsilon() * rep.krylov_singular_values(0);
+  const double tol_k =
+      n * n * m * std::numeric_limits<double>::epsilon() * rep.krylov_singular_values(0);
   rep.krylov_rank = static_cast<int>((rep.krylov_singular_values.array() > tol_k).count());
 
   // PBH: rank [lambda I - A, B] = n for each eigenvalue lambda.

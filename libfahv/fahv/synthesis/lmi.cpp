@@ -1,8 +1,10 @@
 #include "fahv/synthesis/lmi.hpp"
 
-#include <unistd.h>
 #include <fcntl.h>
+#include <unistd.h>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,9 +13,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
-
 extern "C" {
 #include <csdp/declarations.h>
 }
@@ -21,13 +20,13 @@ extern "C" {
 namespace fahv::synthesis {
 namespace {
 
-constexpr int kN = model::kNumStates;                    // 9
+constexpr int kN = model::kNumStates;                       // 9
 constexpr int kNt = model::kNumStates - model::kNumInputs;  // 7 = dim null(B^T)
-constexpr int kL = kNt + kN;                             // 16, Schur-form size
-constexpr int kNumP = kN * (kN + 1) / 2;                 // 45 entries of P
-constexpr int kMuVar = kNumP + 1;                        // CSDP's y index of mu (1-based)
-constexpr int kTVar = kNumP + 2;                         // ... of t
-constexpr int kNumVars = kNumP + 2;                      // 47
+constexpr int kL = kNt + kN;                                // 16, Schur-form size
+constexpr int kNumP = kN * (kN + 1) / 2;                    // 45 entries of P
+constexpr int kMuVar = kNumP + 1;                           // CSDP's y index of mu (1-based)
+constexpr int kTVar = kNumP + 2;                            // ... of t
+constexpr int kNumVars = kNumP + 2;                         // 47
 using Basis = Eigen::Matrix<double, kN, kNt>;
 using LmiMatrix = Eigen::Matrix<double, kL, kL>;
 
@@ -140,10 +139,10 @@ LmiCheck verify_lmi(const model::StateMatrix& Am, const model::InputMatrix& B_ba
         (Am * Ps + Ps * Am.transpose() + eps * r * r * Ps * Ps +
          (1.0 / eps) * model::StateMatrix::Identity()) *
         Bt;
-    c.max_eig_X = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kNt, kNt>>(
-                      0.5 * (X + X.transpose()))
-                      .eigenvalues()
-                      .maxCoeff();
+    c.max_eig_X =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kNt, kNt>>(0.5 * (X + X.transpose()))
+            .eigenvalues()
+            .maxCoeff();
     const LmiMatrix F = lmi_matrix(Am, Bt, Ps, mu, r);
     c.max_eig_lmi = Eigen::SelfAdjointEigenSolver<LmiMatrix>(0.5 * (F + F.transpose()))
                         .eigenvalues()
@@ -273,7 +272,8 @@ MarginResult find_margin(const model::StateMatrix& Am, const model::InputMatrix&
   if (lo_sol.feasible) {
     lo = initial_r;
     for (int i = 0;; ++i) {
-      if (i == 60) throw std::runtime_error("lmi: feasible for every r up to " + std::to_string(lo));
+      if (i == 60)
+        throw std::runtime_error("lmi: feasible for every r up to " + std::to_string(lo));
       LmiSolution s = solve(2.0 * lo);
       if (!s.feasible) {
         hi = 2.0 * lo;

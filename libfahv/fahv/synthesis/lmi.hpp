@@ -22,17 +22,17 @@ struct LmiCheck {
   double min_eig_P = 0.0;
   double mu = 0.0;
   bool passed = false;
-  std::string diagnostic;    ///< which constraint failed and by how much ("" if passed)
+  std::string diagnostic;  ///< which constraint failed and by how much ("" if passed)
 };
 
 struct LmiSolution {
   double r = 0.0;
   bool feasible = false;
-  int csdp_status = -1;      ///< easy_sdp return code (0 success, 3 partial success)
-  double t = 0.0;            ///< optimal margin (before normalization)
+  int csdp_status = -1;  ///< easy_sdp return code (0 success, 3 partial success)
+  double t = 0.0;        ///< optimal margin (before normalization)
   double t_tolerance = 0.0;
   model::StateMatrix P_bar = model::StateMatrix::Zero();  ///< scaled, lambda_min = 1
-  double mu = 0.0;           ///< 1/epsilon, matched to the normalized P_bar
+  double mu = 0.0;  ///< 1/epsilon, matched to the normalized P_bar
   LmiCheck check;
 };
 
@@ -49,16 +49,15 @@ LmiSolution solve_lmi(const model::StateMatrix& Am_bar, const model::InputMatrix
                       double feasibility_tolerance);
 
 struct MarginResult {
-  double r_margin = 0.0;     ///< largest r found feasible (r_lo)
-  double r_infeasible = 0.0; ///< smallest r found infeasible (r_hi)
+  double r_margin = 0.0;      ///< largest r found feasible (r_lo)
+  double r_infeasible = 0.0;  ///< smallest r found infeasible (r_hi)
   int sdp_solves = 0;
-  LmiSolution at_margin;     ///< solution at r_margin
+  LmiSolution at_margin;  ///< solution at r_margin
 };
 
 /// Bracket and bisect (geometric) until r_hi / r_lo - 1 < relative_tolerance.
 /// Throws std::runtime_error if no feasible r is found.
 MarginResult find_margin(const model::StateMatrix& Am_bar, const model::InputMatrix& B_bar,
-                         double initial_r, double relative_tolerance,
-                         double feasibility_tolerance);
+                         double initial_r, double relative_tolerance, double feasibility_tolerance);
 
 }  // namespace fahv::synthesis

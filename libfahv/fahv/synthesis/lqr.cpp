@@ -1,12 +1,11 @@
 #include "fahv/synthesis/lqr.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cstddef>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 
 extern "C" {
 // SLICOT SB02OD (Fortran 77): all arguments by reference, column-major arrays,
@@ -52,8 +51,8 @@ LqrResult solve_lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Ei
   res.K = rl.solve(B.transpose() * res.X);
   const Eigen::MatrixXd XBRB = res.X * B * res.K;
   const Eigen::MatrixXd resid = A.transpose() * res.X + res.X * A - XBRB + Q;
-  res.riccati_residual_rel = resid.norm() / ((A.transpose() * res.X).norm() + (res.X * A).norm() +
-                                             XBRB.norm() + Q.norm());
+  res.riccati_residual_rel =
+      resid.norm() / ((A.transpose() * res.X).norm() + (res.X * A).norm() + XBRB.norm() + Q.norm());
   const Eigen::VectorXcd ev = (A - B * res.K).eigenvalues();
   res.max_real_eig_closed = ev.real().maxCoeff();
   std::ostringstream os;

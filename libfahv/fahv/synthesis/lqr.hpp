@@ -8,12 +8,13 @@
 namespace fahv::synthesis {
 
 struct LqrResult {
-  Eigen::MatrixXd X;            ///< stabilizing Riccati solution
-  Eigen::MatrixXd K;            ///< R^-1 B^T X
-  double rcond = 0.0;           ///< SB02OD's reciprocal condition estimate
-  int info = 0;                 ///< SB02OD INFO (0 = success)
-  double riccati_residual_rel = 0.0;  ///< ||Res||_F / (||A^T X|| + ||X A|| + ||X B R^-1 B^T X|| + ||Q||)
-  double max_real_eig_closed = 0.0;   ///< max Re eig(A - B K)
+  Eigen::MatrixXd X;   ///< stabilizing Riccati solution
+  Eigen::MatrixXd K;   ///< R^-1 B^T X
+  double rcond = 0.0;  ///< SB02OD's reciprocal condition estimate
+  int info = 0;        ///< SB02OD INFO (0 = success)
+  double riccati_residual_rel =
+      0.0;  ///< ||Res||_F / (||A^T X|| + ||X A|| + ||X B R^-1 B^T X|| + ||Q||)
+  double max_real_eig_closed = 0.0;  ///< max Re eig(A - B K)
 };
 
 /// Throws std::runtime_error naming the failed check (INFO, residual above

@@ -1,14 +1,13 @@
 #include "fahv/synthesis/pipeline.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <sstream>
 #include <type_traits>
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#include <Eigen/SVD>
 
 #include "fahv/synthesis/file_hash.hpp"
 
@@ -106,17 +105,17 @@ SynthesisReport run_synthesis(const SynthesisOptions& o) {
   const model::StateMatrix Am_bar = Dx.cwiseInverse().asDiagonal() * rep.ref.Am * Dx.asDiagonal();
   const model::InputMatrix B_sur = Dx.cwiseInverse().asDiagonal() * rep.sys.B;  // Dx^-1 B
   rep.margin = stage(rep, "lmi_margin", [&] {
-    return find_margin(Am_bar, B_sur, d.lmi.bisection_initial_r,
-                       d.lmi.bisection_relative_tolerance, d.lmi.feasibility_tolerance);
+    return find_margin(Am_bar, B_sur, d.lmi.bisection_initial_r, d.lmi.bisection_relative_tolerance,
+                       d.lmi.feasibility_tolerance);
   });
   const double r = d.lmi.r_is_fraction ? d.lmi.r_fraction * rep.margin.r_margin : d.lmi.r_value;
   rep.lmi = stage(rep, "lmi", [&] {
     LmiSolution s = solve_lmi(Am_bar, B_sur, r, d.lmi.feasibility_tolerance);
     if (!s.feasible) {
       std::ostringstream os;
-      os << "the Theorem 1 LMI is infeasible at r = " << r << " (certified margin r* = "
-         << rep.margin.r_margin << "); CSDP status " << s.csdp_status << ", t = " << s.t
-         << " (needs > " << s.t_tolerance << ")"
+      os << "the Theorem 1 LMI is infeasible at r = " << r
+         << " (certified margin r* = " << rep.margin.r_margin << "); CSDP status " << s.csdp_status
+         << ", t = " << s.t << " (needs > " << s.t_tolerance << ")"
          << (s.check.passed ? "" : "; verification: " + s.check.diagnostic)
          << ". No gains file written.";
       throw std::runtime_error(os.str());
@@ -138,8 +137,8 @@ SynthesisReport run_synthesis(const SynthesisOptions& o) {
     g.statuses["trim"] = rep.trim.ipopt_status;
     g.statuses["lqr"] = "SB02OD INFO=" + std::to_string(rep.ref.lqr.info);
     g.statuses["lmi"] = "CSDP status " + std::to_string(rep.lmi.csdp_status);
-    g.statuses["lmi_margin"] = "bisection converged in " + std::to_string(rep.margin.sdp_solves) +
-                               " SDP solves";
+    g.statuses["lmi_margin"] =
+        "bisection converged in " + std::to_string(rep.margin.sdp_solves) + " SDP solves";
     g.x_trim = rep.trim.x;
     g.u_trim = rep.trim.u;
     g.state_scale = Dx;

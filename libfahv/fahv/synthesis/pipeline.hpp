@@ -39,14 +39,14 @@ struct SynthesisOptions {
 };
 
 struct SynthesisReport {
-  DesignConfig design;         ///< with the overrides applied
+  DesignConfig design;  ///< with the overrides applied
   TrimResult trim;
   Table1Point table1;
   LinearSystem sys;
   ControllabilityReport ctrb;
   ReferenceModel ref;
   MarginResult margin;
-  LmiSolution lmi;             ///< at the r used
+  LmiSolution lmi;  ///< at the r used
   Gains gains;
   std::map<std::string, double> timings_s;  ///< per stage, wall seconds
   double total_s = 0.0;

@@ -1,10 +1,9 @@
 #include "fahv/synthesis/reference_model.hpp"
 
-#include <sstream>
-#include <stdexcept>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <sstream>
+#include <stdexcept>
 
 namespace fahv::synthesis {
 
@@ -34,8 +33,7 @@ ReferenceModel design_reference_model(const LinearSystem& sys, const model::Stat
   rm.Bm = sys.B * rm.G;
   rm.matching_A_rel = (sys.A - rm.Am - sys.B * rm.M).norm() / sys.A.norm();
   rm.matching_B_rel = (rm.Bm - sys.B * rm.G).norm() / rm.Bm.norm();
-  rm.dc_gain_error =
-      (-(sys.C * am_lu.solve(rm.Bm)) - Eigen::Matrix2d::Identity()).norm();
+  rm.dc_gain_error = (-(sys.C * am_lu.solve(rm.Bm)) - Eigen::Matrix2d::Identity()).norm();
   std::ostringstream os;
   if (!(rm.matching_A_rel < 1e-12))
     os << "reference model: ||A - Am - B M||/||A|| = " << rm.matching_A_rel << " is not round-off";

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "fahv/model/state.hpp"
-#include "fahv/synthesis/lqr.hpp"
 #include "fahv/synthesis/linear_system.hpp"
+#include "fahv/synthesis/lqr.hpp"
 
 namespace fahv::synthesis {
 

@@ -60,15 +60,16 @@ std::string format_report(const SynthesisReport& r) {
   os << "\n   PBH sigma_min([lambda I - A, B])/||[A B]|| per eigenvalue (tolerance "
      << fmt("%.0e", c.pbh_tolerance) << "):\n";
   for (const auto& e : c.pbh)
-    os << "     lambda = " << complex_str(e.lambda) << (e.unstable ? "  [unstable or marginal]" : "")
-       << "  ->  " << fmt("%.3e", e.sigma_min_rel) << "\n";
+    os << "     lambda = " << complex_str(e.lambda)
+       << (e.unstable ? "  [unstable or marginal]" : "") << "  ->  " << fmt("%.3e", e.sigma_min_rel)
+       << "\n";
   os << "   controllable: " << (c.controllable ? "yes" : "no")
      << ", stabilizable: " << (c.stabilizable ? "yes" : "no") << " (" << c.num_unstable
      << " unstable or marginal eigenvalue(s))\n";
 
   const auto& rm = r.ref;
-  os << "== 3. Reference model (LQR by SLICOT SB02OD in scaled coordinates, INFO "
-     << rm.lqr.info << ", rcond " << fmt("%.3e", rm.lqr.rcond) << ")\n";
+  os << "== 3. Reference model (LQR by SLICOT SB02OD in scaled coordinates, INFO " << rm.lqr.info
+     << ", rcond " << fmt("%.3e", rm.lqr.rcond) << ")\n";
   os << "   relative Riccati residual " << fmt("%.3e", rm.lqr.riccati_residual_rel) << "\n";
   os << "   eig(Am) [1/s]:";
   for (Eigen::Index i = 0; i < rm.eig_Am.size(); ++i) os << "  " << complex_str(rm.eig_Am(i));

@@ -14,12 +14,12 @@
 namespace fahv::synthesis {
 
 struct TrimResult {
-  model::State x = model::State::Zero();  ///< x*
-  model::Input u = model::Input::Zero();  ///< u*
+  model::State x = model::State::Zero();      ///< x*
+  model::Input u = model::Input::Zero();      ///< u*
   model::State x_dot = model::State::Zero();  ///< f(x*, u*)
   /// ||Dx^-1 (x_dot - [V sin(gamma), 0, ...])||_2, 1/s (scaled units).
   double residual_scaled = 0.0;
-  std::string ipopt_status;   ///< e.g. "Solve_Succeeded"
+  std::string ipopt_status;  ///< e.g. "Solve_Succeeded"
   int ipopt_iterations = 0;
   double ipopt_residual_scaled = 0.0;  ///< before the Newton polish
   int newton_steps = 0;

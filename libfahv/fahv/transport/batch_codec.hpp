@@ -13,6 +13,7 @@ namespace fahv::transport {
 /// "...ReferenceBatch_", "...ControlBatch_"). Returns samples[0 .. count-1], each
 /// serialized on its own. Throws std::runtime_error naming the type for an
 /// unknown type, a payload that does not deserialize, or count > 64.
-std::vector<std::vector<std::byte>> split_batch(std::string_view batch_dds_type, const std::vector<std::byte>& cdr);
+std::vector<std::vector<std::byte>> split_batch(std::string_view batch_dds_type,
+                                                const std::vector<std::byte>& cdr);
 
 }  // namespace fahv::transport

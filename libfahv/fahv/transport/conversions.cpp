@@ -8,7 +8,8 @@ namespace fahv::transport {
 
 builtin_interfaces::msg::Time to_time(double t_s) {
   if (!std::isfinite(t_s)) {
-    throw std::out_of_range("fahv::transport::to_time: the time " + std::to_string(t_s) + " s is not finite.");
+    throw std::out_of_range("fahv::transport::to_time: the time " + std::to_string(t_s) +
+                            " s is not finite.");
   }
   double sec = std::floor(t_s);
   double nsec = std::round((t_s - sec) * 1e9);
@@ -31,10 +32,12 @@ double to_seconds(const builtin_interfaces::msg::Time& time) {
   return static_cast<double>(time.sec()) + static_cast<double>(time.nanosec()) * 1e-9;
 }
 
-void set_controller_name(std::array<std::uint8_t, kControllerNameSize>& field, std::string_view name) {
+void set_controller_name(std::array<std::uint8_t, kControllerNameSize>& field,
+                         std::string_view name) {
   if (name.size() > kControllerNameSize) {
-    throw std::invalid_argument("fahv::transport: the controller name \"" + std::string(name) + "\" has " +
-                                std::to_string(name.size()) + " characters; Control.controller holds at most 16.");
+    throw std::invalid_argument("fahv::transport: the controller name \"" + std::string(name) +
+                                "\" has " + std::to_string(name.size()) +
+                                " characters; Control.controller holds at most 16.");
   }
   for (char c : name) {
     if (c < 0x20 || c > 0x7e) {
@@ -59,6 +62,8 @@ std::string get_controller_name(const std::array<std::uint8_t, kControllerNameSi
   return out;
 }
 
-std::string get_controller_name(const fahv_msgs::msg::Control& msg) { return get_controller_name(msg.controller()); }
+std::string get_controller_name(const fahv_msgs::msg::Control& msg) {
+  return get_controller_name(msg.controller());
+}
 
 }  // namespace fahv::transport

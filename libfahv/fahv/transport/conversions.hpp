@@ -20,7 +20,8 @@ inline constexpr std::size_t kControllerNameSize = 16;
 
 // Writes `name` NUL-padded into the 16-byte field. Throws std::invalid_argument
 // if it is longer than 16 bytes or is not printable ASCII.
-void set_controller_name(std::array<std::uint8_t, kControllerNameSize>& field, std::string_view name);
+void set_controller_name(std::array<std::uint8_t, kControllerNameSize>& field,
+                         std::string_view name);
 void set_controller_name(fahv_msgs::msg::Control& msg, std::string_view name);
 // The name up to the first NUL (all 16 bytes if none).
 std::string get_controller_name(const std::array<std::uint8_t, kControllerNameSize>& field);

@@ -1,14 +1,14 @@
 #include "fahv/transport/endpoint.hpp"
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
-
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/rtps/common/InstanceHandle.h>
 
 namespace fahv::transport {
 namespace dds = eprosima::fastdds::dds;
@@ -37,8 +37,11 @@ std::vector<rtps::GuidPrefix_t> MatchSet::participants() const {
   return out;
 }
 
-EndpointCore::EndpointCore(std::shared_ptr<ParticipantCore> participant, std::string topic_name, bool is_reader)
-    : participant_(std::move(participant)), topic_name_(std::move(topic_name)), is_reader_(is_reader) {}
+EndpointCore::EndpointCore(std::shared_ptr<ParticipantCore> participant, std::string topic_name,
+                           bool is_reader)
+    : participant_(std::move(participant)),
+      topic_name_(std::move(topic_name)),
+      is_reader_(is_reader) {}
 
 std::vector<std::string> EndpointCore::matched_peers() const {
   std::set<std::string> names;
@@ -59,12 +62,18 @@ class WriterCore::Listener : public dds::DataWriterListener {
   Listener(MatchSet& matches, const ParticipantCore& participant, const std::string& topic)
       : matches_(matches), participant_(participant), topic_(topic) {}
 
-  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& status) override {
-    matches_.update(rtps::iHandle2GUID(status.last_subscription_handle), status.current_count_change);
+  void on_publication_matched(dds::DataWriter*,
+                              const dds::PublicationMatchedStatus& status) override {
+    matches_.update(rtps::iHandle2GUID(status.last_subscription_handle),
+                    status.current_count_change);
   }
-  void on_offered_incompatible_qos(dds::DataWriter*, const dds::OfferedIncompatibleQosStatus& status) override {
-    std::fprintf(stderr, "fahv::transport: %s: a reader of %s requested a QoS incompatible with this writer's (policy id %u).\n",
-                 who(participant_).c_str(), topic_.c_str(), static_cast<unsigned>(status.last_policy_id));
+  void on_offered_incompatible_qos(dds::DataWriter*,
+                                   const dds::OfferedIncompatibleQosStatus& status) override {
+    std::fprintf(stderr,
+                 "fahv::transport: %s: a reader of %s requested a QoS incompatible with this "
+                 "writer's (policy id %u).\n",
+                 who(participant_).c_str(), topic_.c_str(),
+                 static_cast<unsigned>(status.last_policy_id));
   }
 
  private:
@@ -79,12 +88,15 @@ WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, std::string
       listener_(std::make_unique<Listener>(matches_, *participant_, topic_name_)),
       lane_(lane) {
   dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
-  dds::StatusMask mask = dds::StatusMask::publication_matched() << dds::StatusMask::offered_incompatible_qos();
-  writer_ = participant_->publisher(lane_).create_datawriter(&topic, writer_qos(profile), listener_.get(), mask);
+  dds::StatusMask mask = dds::StatusMask::publication_matched()
+                         << dds::StatusMask::offered_incompatible_qos();
+  writer_ = participant_->publisher(lane_).create_datawriter(&topic, writer_qos(profile),
+                                                             listener_.get(), mask);
   if (writer_ == nullptr) {
-    throw std::runtime_error("fahv::transport: " + who(*participant_) + " could not create a writer on " + topic_name_ +
-                             " (type " + std::string(type_name) + ", QoS profile " + std::string(to_string(profile)) +
-                             "): Fast DDS rejected the QoS or the topic.");
+    throw std::runtime_error(
+        "fahv::transport: " + who(*participant_) + " could not create a writer on " + topic_name_ +
+        " (type " + std::string(type_name) + ", QoS profile " + std::string(to_string(profile)) +
+        "): Fast DDS rejected the QoS or the topic.");
   }
 }
 
@@ -98,14 +110,16 @@ void WriterCore::write(void* sample) {
   if (rc == ReturnCode_t::RETCODE_OK) return;
   std::string reason;
   if (rc == ReturnCode_t::RETCODE_TIMEOUT) {
-    reason = "timed out: a matched reader left every history slot unacknowledged (a reader that does not keep up)";
+    reason =
+        "timed out: a matched reader left every history slot unacknowledged (a reader that does "
+        "not keep up)";
   } else if (rc == ReturnCode_t::RETCODE_OUT_OF_RESOURCES) {
     reason = "out of resources (history full)";
   } else {
     reason = "Fast DDS return code " + std::to_string(rc());
   }
-  throw std::runtime_error("fahv::transport: " + who(*participant_) + " could not publish on " + topic_name_ + ": " +
-                           reason + ".");
+  throw std::runtime_error("fahv::transport: " + who(*participant_) + " could not publish on " +
+                           topic_name_ + ": " + reason + ".");
 }
 
 bool WriterCore::wait_for_acknowledgments(std::chrono::milliseconds timeout) {
@@ -124,16 +138,23 @@ class ReaderCore::Listener : public dds::DataReaderListener {
       : matches_(matches), participant_(participant), topic_(topic), on_data_(std::move(on_data)) {}
 
   void on_data_available(dds::DataReader* reader) override { on_data_(*reader); }
-  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) override {
-    matches_.update(rtps::iHandle2GUID(status.last_publication_handle), status.current_count_change);
+  void on_subscription_matched(dds::DataReader*,
+                               const dds::SubscriptionMatchedStatus& status) override {
+    matches_.update(rtps::iHandle2GUID(status.last_publication_handle),
+                    status.current_count_change);
   }
-  void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& status) override {
-    std::fprintf(stderr, "fahv::transport: %s: a writer of %s offers a QoS incompatible with this reader's (policy id %u).\n",
-                 who(participant_).c_str(), topic_.c_str(), static_cast<unsigned>(status.last_policy_id));
+  void on_requested_incompatible_qos(dds::DataReader*,
+                                     const dds::RequestedIncompatibleQosStatus& status) override {
+    std::fprintf(stderr,
+                 "fahv::transport: %s: a writer of %s offers a QoS incompatible with this reader's "
+                 "(policy id %u).\n",
+                 who(participant_).c_str(), topic_.c_str(),
+                 static_cast<unsigned>(status.last_policy_id));
   }
   void on_sample_lost(dds::DataReader*, const dds::SampleLostStatus& status) override {
-    std::fprintf(stderr, "fahv::transport: %s lost %d sample(s) on %s (total %d).\n", who(participant_).c_str(),
-                 status.total_count_change, topic_.c_str(), status.total_count);
+    std::fprintf(stderr, "fahv::transport: %s lost %d sample(s) on %s (total %d).\n",
+                 who(participant_).c_str(), status.total_count_change, topic_.c_str(),
+                 status.total_count);
   }
 
  private:
@@ -147,16 +168,21 @@ ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string
                        std::string_view type_name, QosProfile profile,
                        std::function<void(dds::DataReader&)> on_data, Lane lane)
     : EndpointCore(std::move(participant), std::string(topic_name), true),
-      listener_(std::make_unique<Listener>(matches_, *participant_, topic_name_, std::move(on_data))),
+      listener_(
+          std::make_unique<Listener>(matches_, *participant_, topic_name_, std::move(on_data))),
       lane_(lane) {
   dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
-  dds::StatusMask mask = dds::StatusMask::data_available() << dds::StatusMask::subscription_matched()
-                         << dds::StatusMask::requested_incompatible_qos() << dds::StatusMask::sample_lost();
-  reader_ = participant_->subscriber(lane_).create_datareader(&topic, reader_qos(profile), listener_.get(), mask);
+  dds::StatusMask mask = dds::StatusMask::data_available()
+                         << dds::StatusMask::subscription_matched()
+                         << dds::StatusMask::requested_incompatible_qos()
+                         << dds::StatusMask::sample_lost();
+  reader_ = participant_->subscriber(lane_).create_datareader(&topic, reader_qos(profile),
+                                                              listener_.get(), mask);
   if (reader_ == nullptr) {
-    throw std::runtime_error("fahv::transport: " + who(*participant_) + " could not create a reader on " + topic_name_ +
-                             " (type " + std::string(type_name) + ", QoS profile " + std::string(to_string(profile)) +
-                             "): Fast DDS rejected the QoS or the topic.");
+    throw std::runtime_error(
+        "fahv::transport: " + who(*participant_) + " could not create a reader on " + topic_name_ +
+        " (type " + std::string(type_name) + ", QoS profile " + std::string(to_string(profile)) +
+        "): Fast DDS rejected the QoS or the topic.");
   }
 }
 
@@ -204,28 +230,31 @@ std::vector<std::string> missing_peers(const PeerNeed& need) {
 
 }  // namespace
 
-bool wait_for_peers(std::string_view node_name, const std::vector<PeerNeed>& needs, std::chrono::milliseconds timeout) {
+bool wait_for_peers(std::string_view node_name, const std::vector<PeerNeed>& needs,
+                    std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     std::string message;
     for (const PeerNeed& need : needs) {
       const std::vector<std::string> missing = missing_peers(need);
       if (missing.empty()) continue;
-      message += std::string(message.empty() ? "" : "; ") +
-                 (need.endpoint->is_reader() ? "no publisher matched on " : "no subscriber matched on ") +
-                 need.endpoint->topic_name() + " (missing: " + join(missing) + ")";
+      message +=
+          std::string(message.empty() ? "" : "; ") +
+          (need.endpoint->is_reader() ? "no publisher matched on " : "no subscriber matched on ") +
+          need.endpoint->topic_name() + " (missing: " + join(missing) + ")";
     }
     if (message.empty()) return true;
     if (stop_requested()) return false;
     if (std::chrono::steady_clock::now() >= deadline) {
-      throw std::runtime_error(std::string(node_name) + ": peers missing after " + seconds_text(timeout) + ": " +
-                               message);
+      throw std::runtime_error(std::string(node_name) + ": peers missing after " +
+                               seconds_text(timeout) + ": " + message);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }
 
-bool wait_for_peers(std::string_view node_name, std::initializer_list<std::reference_wrapper<const Endpoint>> endpoints,
+bool wait_for_peers(std::string_view node_name,
+                    std::initializer_list<std::reference_wrapper<const Endpoint>> endpoints,
                     std::chrono::milliseconds timeout) {
   std::vector<PeerNeed> needs;
   for (const Endpoint& e : endpoints) needs.push_back({&e, {}, true});

@@ -7,6 +7,9 @@
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
 #include <initializer_list>
 #include <memory>
@@ -15,10 +18,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "fahv/transport/messages.hpp"
 #include "fahv/transport/participant.hpp"
@@ -44,7 +43,8 @@ class MatchSet {
 
 class EndpointCore {
  public:
-  EndpointCore(std::shared_ptr<ParticipantCore> participant, std::string topic_name, bool is_reader);
+  EndpointCore(std::shared_ptr<ParticipantCore> participant, std::string topic_name,
+               bool is_reader);
   virtual ~EndpointCore() = default;
   EndpointCore(const EndpointCore&) = delete;
   EndpointCore& operator=(const EndpointCore&) = delete;
@@ -64,10 +64,11 @@ class EndpointCore {
 
 class WriterCore final : public EndpointCore {
  public:
-  WriterCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name, std::string_view type_name,
-             QosProfile profile, Lane lane = Lane::observable);
+  WriterCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
+             std::string_view type_name, QosProfile profile, Lane lane = Lane::observable);
   ~WriterCore() override;
-  // Throws std::runtime_error naming the topic on failure (e.g. timeout of a full KEEP_ALL history).
+  // Throws std::runtime_error naming the topic on failure (e.g. timeout of a full KEEP_ALL
+  // history).
   void write(void* sample);
   // Blocks until every matched reliable reader acknowledged every sample; false on timeout.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout);
@@ -82,8 +83,9 @@ class WriterCore final : public EndpointCore {
 class ReaderCore final : public EndpointCore {
  public:
   // `on_data` runs on a Fast DDS thread with the reader that has data.
-  ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name, std::string_view type_name,
-             QosProfile profile, std::function<void(eprosima::fastdds::dds::DataReader&)> on_data,
+  ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
+             std::string_view type_name, QosProfile profile,
+             std::function<void(eprosima::fastdds::dds::DataReader&)> on_data,
              Lane lane = Lane::observable);
   ~ReaderCore() override;
 
@@ -123,9 +125,10 @@ class Writer final : public Endpoint {
   explicit Writer(Participant& participant, Lane lane = Lane::observable)
       : Writer(participant, MessageTraits<T>::topic.dds_name, MessageTraits<T>::topic.qos, lane) {}
   // A writer on any DDS topic name, with the given QoS profile.
-  Writer(Participant& participant, std::string_view dds_topic_name, QosProfile profile, Lane lane = Lane::observable)
-      : core_(std::make_unique<detail::WriterCore>(participant.core(), dds_topic_name, PubSubType().getName(),
-                                                   profile, lane)) {}
+  Writer(Participant& participant, std::string_view dds_topic_name, QosProfile profile,
+         Lane lane = Lane::observable)
+      : core_(std::make_unique<detail::WriterCore>(participant.core(), dds_topic_name,
+                                                   PubSubType().getName(), profile, lane)) {}
 
   // Publishes synchronously; throws std::runtime_error naming the topic on failure.
   void publish(const T& sample) { core_->write(const_cast<T*>(&sample)); }
@@ -149,11 +152,13 @@ class Reader final : public Endpoint {
       : Reader(participant, MessageTraits<T>::topic.dds_name, MessageTraits<T>::topic.qos, lane) {
     expected_peers_ = {std::string(MessageTraits<T>::topic.publisher)};
   }
-  Reader(Participant& participant, std::string_view dds_topic_name, QosProfile profile, Lane lane = Lane::observable)
+  Reader(Participant& participant, std::string_view dds_topic_name, QosProfile profile,
+         Lane lane = Lane::observable)
       : queue_(std::make_unique<Queue>()) {
     Queue* q = queue_.get();
-    core_ = std::make_unique<detail::ReaderCore>(participant.core(), dds_topic_name, PubSubType().getName(), profile,
-                                                 [q](eprosima::fastdds::dds::DataReader& r) { q->take_all(r); }, lane);
+    core_ = std::make_unique<detail::ReaderCore>(
+        participant.core(), dds_topic_name, PubSubType().getName(), profile,
+        [q](eprosima::fastdds::dds::DataReader& r) { q->take_all(r); }, lane);
   }
   ~Reader() override { core_.reset(); }  // stop the listener before the queue goes
   Reader(Reader&&) noexcept = default;
@@ -231,9 +236,11 @@ struct PeerNeed {
 // "controller_node: peers missing after 20 s: no publisher matched on
 // rt/fahv/reference (missing: reference_node)". An any_one need that has no
 // match names the endpoint's expected_peers().
-bool wait_for_peers(std::string_view node_name, const std::vector<PeerNeed>& needs, std::chrono::milliseconds timeout);
+bool wait_for_peers(std::string_view node_name, const std::vector<PeerNeed>& needs,
+                    std::chrono::milliseconds timeout);
 // Every endpoint matched by at least one peer (any_one needs).
-bool wait_for_peers(std::string_view node_name, std::initializer_list<std::reference_wrapper<const Endpoint>> endpoints,
+bool wait_for_peers(std::string_view node_name,
+                    std::initializer_list<std::reference_wrapper<const Endpoint>> endpoints,
                     std::chrono::milliseconds timeout);
 
 }  // namespace fahv::transport

@@ -1,7 +1,11 @@
 #pragma once
 // The generated fahvsim message types and, per type, its PubSubType and topic.
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <vector>
+
 #include "builtin_interfaces/msg/Time.h"
 #include "builtin_interfaces/msg/TimePubSubTypes.h"
+#include "fahv/transport/topics.hpp"
 #include "fahv_msgs/msg/Control.h"
 #include "fahv_msgs/msg/ControlBatch.h"
 #include "fahv_msgs/msg/ControlBatchPubSubTypes.h"
@@ -16,12 +20,6 @@
 #include "fahv_msgs/msg/ReferencePubSubTypes.h"
 #include "rosgraph_msgs/msg/Clock.h"
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
-
-#include <vector>
-
-#include <fastdds/dds/topic/TypeSupport.hpp>
-
-#include "fahv/transport/topics.hpp"
 
 namespace fahv::transport {
 

@@ -1,16 +1,16 @@
 #include "fahv/transport/participant.hpp"
 
-#include <algorithm>
-#include <set>
-#include <sstream>
-#include <stdexcept>
-
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+
+#include <algorithm>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
 
 #include "builtin_interfaces/msg/TimePubSubTypes.h"
 #include "fahv/transport/messages.hpp"
@@ -26,9 +26,12 @@ namespace rtps = eprosima::fastrtps::rtps;
 
 std::string_view to_string(PeerEvent::Kind kind) {
   switch (kind) {
-    case PeerEvent::Kind::discovered: return "discovered";
-    case PeerEvent::Kind::removed: return "removed";
-    case PeerEvent::Kind::dropped: return "dropped";
+    case PeerEvent::Kind::discovered:
+      return "discovered";
+    case PeerEvent::Kind::removed:
+      return "removed";
+    case PeerEvent::Kind::dropped:
+      return "dropped";
   }
   return "unknown";
 }
@@ -44,7 +47,7 @@ std::string prefix_string(const rtps::GuidPrefix_t& prefix) {
 
 eprosima::fastrtps::Duration_t to_duration(std::chrono::milliseconds d) {
   return eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(d.count() / 1000),
-                         static_cast<std::uint32_t>((d.count() % 1000) * 1000000));
+                                        static_cast<std::uint32_t>((d.count() % 1000) * 1000000));
 }
 
 std::string where(const std::string& node, int domain) {
@@ -57,7 +60,8 @@ class ParticipantCore::Listener : public dds::DomainParticipantListener {
  public:
   explicit Listener(ParticipantCore& core) : core_(core) {}
 
-  void on_participant_discovery(dds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(dds::DomainParticipant*,
+                                rtps::ParticipantDiscoveryInfo&& info) override {
     const rtps::GuidPrefix_t& prefix = info.info.m_guid.guidPrefix;
     std::string name = info.info.m_participantName.to_string();
     switch (info.status) {
@@ -79,11 +83,15 @@ class ParticipantCore::Listener : public dds::DomainParticipantListener {
   ParticipantCore& core_;
 };
 
-ParticipantCore::ParticipantCore(int domain_id, std::string node_name, const ParticipantOptions& options)
-    : name_(std::move(node_name)), domain_id_(domain_id), listener_(std::make_unique<Listener>(*this)) {
+ParticipantCore::ParticipantCore(int domain_id, std::string node_name,
+                                 const ParticipantOptions& options)
+    : name_(std::move(node_name)),
+      domain_id_(domain_id),
+      listener_(std::make_unique<Listener>(*this)) {
   if (options.announcement_period >= options.lease) {
-    throw std::invalid_argument("fahv::transport: " + where(name_, domain_id_) +
-                                ": the announcement period must be shorter than the participant lease.");
+    throw std::invalid_argument(
+        "fahv::transport: " + where(name_, domain_id_) +
+        ": the announcement period must be shorter than the participant lease.");
   }
   dds::DomainParticipantQos pq = dds::PARTICIPANT_QOS_DEFAULT;
   pq.name(name_);
@@ -104,24 +112,27 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name, const Par
   participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
       static_cast<dds::DomainId_t>(domain_id_), pq, listener_.get(), dds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw std::runtime_error("fahv::transport: could not create the DDS participant of " + where(name_, domain_id_) +
+    throw std::runtime_error("fahv::transport: could not create the DDS participant of " +
+                             where(name_, domain_id_) +
                              " (invalid domain id, or no transport available).");
   }
   try {
     const std::vector<dds::TypeSupport> types = fahvsim_type_supports();
     for (const auto& type : types) {
       if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
-        throw std::runtime_error("fahv::transport: could not register type " + type.get_type_name() + " on " +
-                                 where(name_, domain_id_) + ".");
+        throw std::runtime_error("fahv::transport: could not register type " +
+                                 type.get_type_name() + " on " + where(name_, domain_id_) + ".");
       }
     }
     publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT, nullptr);
     if (publisher_ == nullptr) {
-      throw std::runtime_error("fahv::transport: could not create the DDS publisher of " + where(name_, domain_id_) + ".");
+      throw std::runtime_error("fahv::transport: could not create the DDS publisher of " +
+                               where(name_, domain_id_) + ".");
     }
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT, nullptr);
     if (subscriber_ == nullptr) {
-      throw std::runtime_error("fahv::transport: could not create the DDS subscriber of " + where(name_, domain_id_) + ".");
+      throw std::runtime_error("fahv::transport: could not create the DDS subscriber of " +
+                               where(name_, domain_id_) + ".");
     }
     dds::PublisherQos lockstep_pub = dds::PUBLISHER_QOS_DEFAULT;
     lockstep_pub.partition().push_back(std::string(kLockstepPartition).c_str());
@@ -130,8 +141,9 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name, const Par
     lockstep_publisher_ = participant_->create_publisher(lockstep_pub, nullptr);
     lockstep_subscriber_ = participant_->create_subscriber(lockstep_sub, nullptr);
     if (lockstep_publisher_ == nullptr || lockstep_subscriber_ == nullptr) {
-      throw std::runtime_error("fahv::transport: could not create the lockstep-lane publisher or subscriber of " +
-                               where(name_, domain_id_) + ".");
+      throw std::runtime_error(
+          "fahv::transport: could not create the lockstep-lane publisher or subscriber of " +
+          where(name_, domain_id_) + ".");
     }
   } catch (...) {
     participant_->set_listener(nullptr);
@@ -154,20 +166,24 @@ ParticipantCore::~ParticipantCore() {
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-dds::Topic& ParticipantCore::topic(std::string_view dds_name, std::string_view type_name, QosProfile profile) {
+dds::Topic& ParticipantCore::topic(std::string_view dds_name, std::string_view type_name,
+                                   QosProfile profile) {
   std::lock_guard lock(topics_mutex_);
   if (auto it = topics_.find(dds_name); it != topics_.end()) {
     if (it->second->get_type_name() != type_name) {
-      throw std::runtime_error("fahv::transport: " + where(name_, domain_id_) + " uses topic " + std::string(dds_name) +
-                               " with type " + std::string(type_name) + ", but it was created with type " +
-                               it->second->get_type_name() + ".");
+      throw std::runtime_error("fahv::transport: " + where(name_, domain_id_) + " uses topic " +
+                               std::string(dds_name) + " with type " + std::string(type_name) +
+                               ", but it was created with type " + it->second->get_type_name() +
+                               ".");
     }
     return *it->second;
   }
-  dds::Topic* t = participant_->create_topic(std::string(dds_name), std::string(type_name), topic_qos(profile));
+  dds::Topic* t =
+      participant_->create_topic(std::string(dds_name), std::string(type_name), topic_qos(profile));
   if (t == nullptr) {
-    throw std::runtime_error("fahv::transport: " + where(name_, domain_id_) + " could not create topic " +
-                             std::string(dds_name) + " of type " + std::string(type_name) +
+    throw std::runtime_error("fahv::transport: " + where(name_, domain_id_) +
+                             " could not create topic " + std::string(dds_name) + " of type " +
+                             std::string(type_name) +
                              " (type not registered, or inconsistent topic QoS).");
   }
   topics_.emplace(std::string(dds_name), t);
@@ -199,11 +215,13 @@ std::vector<std::string> ParticipantCore::lost_peers() const {
   std::set<std::string> lost, alive;
   for (const auto& [prefix, peer] : peers_) (peer.alive ? alive : lost).insert(peer.name);
   std::vector<std::string> out;
-  std::set_difference(lost.begin(), lost.end(), alive.begin(), alive.end(), std::back_inserter(out));
+  std::set_difference(lost.begin(), lost.end(), alive.begin(), alive.end(),
+                      std::back_inserter(out));
   return out;
 }
 
-bool ParticipantCore::wait_peer(std::string_view name, bool lost, std::chrono::steady_clock::time_point deadline) const {
+bool ParticipantCore::wait_peer(std::string_view name, bool lost,
+                                std::chrono::steady_clock::time_point deadline) const {
   auto done = [&] {
     bool any_alive = false, any_lost = false;
     for (const auto& [prefix, peer] : peers_) {
@@ -216,7 +234,8 @@ bool ParticipantCore::wait_peer(std::string_view name, bool lost, std::chrono::s
   return peers_cv_.wait_until(lock, deadline, done);
 }
 
-void ParticipantCore::on_peer(PeerEvent::Kind kind, const rtps::GuidPrefix_t& prefix, std::string name) {
+void ParticipantCore::on_peer(PeerEvent::Kind kind, const rtps::GuidPrefix_t& prefix,
+                              std::string name) {
   std::function<void(const PeerEvent&)> callback;
   PeerEvent event{kind, std::move(name), prefix_string(prefix)};
   const bool discovered = kind == PeerEvent::Kind::discovered;

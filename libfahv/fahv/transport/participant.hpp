@@ -8,6 +8,12 @@
 // participant is deleted after the last of the Participant and its endpoints.
 #include <chrono>
 #include <condition_variable>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/common/GuidPrefix_t.hpp>
 #include <functional>
 #include <map>
 #include <memory>
@@ -15,13 +21,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/rtps/common/GuidPrefix_t.hpp>
 
 #include "fahv/transport/topics.hpp"
 
@@ -67,7 +66,8 @@ class ParticipantCore {
 
   // The topic `dds_name` with type `type_name` (one of the registered types),
   // created on first use. Throws if the name is used with another type.
-  eprosima::fastdds::dds::Topic& topic(std::string_view dds_name, std::string_view type_name, QosProfile profile);
+  eprosima::fastdds::dds::Topic& topic(std::string_view dds_name, std::string_view type_name,
+                                       QosProfile profile);
 
   // Name of a remote participant, "<unknown participant PREFIX>" if not known.
   std::string peer_name(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
@@ -75,9 +75,11 @@ class ParticipantCore {
   void set_peer_callback(std::function<void(const PeerEvent&)> callback);
   std::vector<std::string> known_peers() const;
   std::vector<std::string> lost_peers() const;
-  bool wait_peer(std::string_view name, bool lost, std::chrono::steady_clock::time_point deadline) const;
+  bool wait_peer(std::string_view name, bool lost,
+                 std::chrono::steady_clock::time_point deadline) const;
 
-  void on_peer(PeerEvent::Kind kind, const eprosima::fastrtps::rtps::GuidPrefix_t& prefix, std::string name);
+  void on_peer(PeerEvent::Kind kind, const eprosima::fastrtps::rtps::GuidPrefix_t& prefix,
+               std::string name);
 
  private:
   class Listener;
@@ -97,8 +99,9 @@ class ParticipantCore {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  eprosima::fastdds::dds::Publisher* lockstep_publisher_ = nullptr;    // partition kLockstepPartition
-  eprosima::fastdds::dds::Subscriber* lockstep_subscriber_ = nullptr;  // partition kLockstepPartition
+  eprosima::fastdds::dds::Publisher* lockstep_publisher_ = nullptr;  // partition kLockstepPartition
+  eprosima::fastdds::dds::Subscriber* lockstep_subscriber_ =
+      nullptr;  // partition kLockstepPartition
   std::mutex topics_mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*, std::less<>> topics_;
 };
@@ -120,7 +123,9 @@ class Participant {
 
   // Called from a Fast DDS thread on every discovered / removed / dropped
   // remote participant: keep it short and thread-safe.
-  void set_peer_callback(std::function<void(const PeerEvent&)> callback) { core_->set_peer_callback(std::move(callback)); }
+  void set_peer_callback(std::function<void(const PeerEvent&)> callback) {
+    core_->set_peer_callback(std::move(callback));
+  }
   // Names of the remote participants currently alive.
   std::vector<std::string> known_peers() const { return core_->known_peers(); }
   // Names of the remote participants that were removed or dropped and have
@@ -130,7 +135,8 @@ class Participant {
   bool wait_peer_lost(std::string_view name, std::chrono::steady_clock::duration timeout) const {
     return core_->wait_peer(name, true, std::chrono::steady_clock::now() + timeout);
   }
-  bool wait_peer_discovered(std::string_view name, std::chrono::steady_clock::duration timeout) const {
+  bool wait_peer_discovered(std::string_view name,
+                            std::chrono::steady_clock::duration timeout) const {
     return core_->wait_peer(name, false, std::chrono::steady_clock::now() + timeout);
   }
 

@@ -11,10 +11,10 @@ namespace {
 struct Settings {
   bool reliable;
   bool keep_all;
-  std::int32_t depth;        // KEEP_LAST depth (ignored with KEEP_ALL)
-  std::int32_t max_samples;  // resource limits
-  bool asynchronous;         // writer publish mode
-  std::int32_t heartbeat_ms; // reliable writers' heartbeat period
+  std::int32_t depth;         // KEEP_LAST depth (ignored with KEEP_ALL)
+  std::int32_t max_samples;   // resource limits
+  bool asynchronous;          // writer publish mode
+  std::int32_t heartbeat_ms;  // reliable writers' heartbeat period
 };
 
 Settings settings(QosProfile profile) {
@@ -36,12 +36,13 @@ Settings settings(QosProfile profile) {
 eprosima::fastrtps::Duration_t to_duration(std::chrono::nanoseconds d) {
   const auto s = std::chrono::duration_cast<std::chrono::seconds>(d);
   return eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(s.count()),
-                         static_cast<std::uint32_t>((d - s).count()));
+                                        static_cast<std::uint32_t>((d - s).count()));
 }
 
 template <class Qos>
 void apply_common(Qos& q, const Settings& s) {
-  q.reliability().kind = s.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.reliability().kind =
+      s.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
   q.history().kind = s.keep_all ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
   q.history().depth = s.depth;
@@ -67,10 +68,14 @@ void apply_common(Qos& q, const Settings& s) {
 
 std::string_view to_string(QosProfile profile) {
   switch (profile) {
-    case QosProfile::lockstep: return "lockstep";
-    case QosProfile::lookahead: return "lookahead";
-    case QosProfile::batch: return "batch";
-    case QosProfile::best_effort: return "best_effort";
+    case QosProfile::lockstep:
+      return "lockstep";
+    case QosProfile::lookahead:
+      return "lookahead";
+    case QosProfile::batch:
+      return "batch";
+    case QosProfile::best_effort:
+      return "best_effort";
   }
   return "unknown";
 }
@@ -78,7 +83,8 @@ std::string_view to_string(QosProfile profile) {
 dds::TopicQos topic_qos(QosProfile profile) {
   const Settings s = settings(profile);
   dds::TopicQos q = dds::TOPIC_QOS_DEFAULT;
-  q.reliability().kind = s.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.reliability().kind =
+      s.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
   q.history().kind = s.keep_all ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
   q.history().depth = s.depth;
@@ -99,7 +105,8 @@ dds::DataWriterQos writer_qos(QosProfile profile) {
   // thread (no extra wake-up per hop). Asynchronous (lookahead): write() only
   // queues it and Fast DDS's sender thread packs what is queued into as few
   // datagrams as fit, so a burst costs each reader one wake-up, not one per sample.
-  q.publish_mode().kind = s.asynchronous ? dds::ASYNCHRONOUS_PUBLISH_MODE : dds::SYNCHRONOUS_PUBLISH_MODE;
+  q.publish_mode().kind =
+      s.asynchronous ? dds::ASYNCHRONOUS_PUBLISH_MODE : dds::SYNCHRONOUS_PUBLISH_MODE;
   // Heartbeats every 20 ms (batch: 100 ms): a sample a reader missed is repaired well within the
   // 2 s peer timeout, and acknowledgements free history slots quickly (the
   // Fast DDS default is 3 s).
@@ -121,9 +128,11 @@ std::string describe_qos(QosProfile profile) {
   o << "reliability: " << (s.reliable ? "reliable" : "best effort") << "\n"
     << "durability: volatile\n"
     << "history: "
-    << (s.keep_all ? "keep all, bounded by resource limits" : "keep last " + std::to_string(s.depth)) << "\n"
-    << "resource limits: max_samples " << s.max_samples << ", max_instances 1, max_samples_per_instance "
-    << s.max_samples << ", preallocated\n";
+    << (s.keep_all ? "keep all, bounded by resource limits"
+                   : "keep last " + std::to_string(s.depth))
+    << "\n"
+    << "resource limits: max_samples " << s.max_samples
+    << ", max_instances 1, max_samples_per_instance " << s.max_samples << ", preallocated\n";
   if (s.reliable && s.keep_all) {
     o << "max blocking time: " << kLockstepMaxBlocking.count()
       << " s (publish fails when a reader leaves every slot unacknowledged that long)\n";
@@ -134,8 +143,8 @@ std::string describe_qos(QosProfile profile) {
     << "data-sharing: off (the reliability protocol repairs start-up races; UDPv4 transport)\n"
     << "heartbeat period: " << s.heartbeat_ms << " ms (writers)\n"
     << "memory policy: preallocated\n"
-    << "publish mode: " << (s.asynchronous ? "asynchronous (bursts packed into few datagrams)" : "synchronous")
-    << "\n";
+    << "publish mode: "
+    << (s.asynchronous ? "asynchronous (bursts packed into few datagrams)" : "synchronous") << "\n";
   return o.str();
 }
 
@@ -149,11 +158,11 @@ std::string offered_qos_profiles_yaml(QosProfile profile) {
     << "  depth: " << (s.keep_all ? 0 : s.depth) << "\n"
     << "  reliability: " << (s.reliable ? 1 : 2) << "\n"
     << "  durability: 2\n"
-    << "  deadline:\n" << infinite
-    << "  lifespan:\n" << infinite
-    << "  liveliness: 1\n"
-    << "  liveliness_lease_duration:\n" << infinite
-    << "  avoid_ros_namespace_conventions: false\n";
+    << "  deadline:\n"
+    << infinite << "  lifespan:\n"
+    << infinite << "  liveliness: 1\n"
+    << "  liveliness_lease_duration:\n"
+    << infinite << "  avoid_ros_namespace_conventions: false\n";
   return o.str();
 }
 

@@ -35,12 +35,11 @@
 //   PREALLOCATED memory policy.
 #include <chrono>
 #include <cstdint>
-#include <string>
-#include <string_view>
-
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
+#include <string>
+#include <string_view>
 
 #include "fahv/transport/topics.hpp"
 

@@ -1,11 +1,11 @@
 #include "fahv/transport/raw_reader.hpp"
 
+#include <fastdds/rtps/builtin/data/WriterProxyData.h>
+#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <map>
-#include <stdexcept>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -14,8 +14,8 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/builtin/data/WriterProxyData.h>
-#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
+#include <map>
+#include <stdexcept>
 
 #include "builtin_interfaces/msg/TimePubSubTypes.h"
 #include "fahv/transport/messages.hpp"
@@ -60,7 +60,9 @@ class RawType final : public dds::TopicDataType {
     return true;
   }
   std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
-    return [data] { return static_cast<std::uint32_t>(static_cast<const RawSample*>(data)->data.size()); };
+    return [data] {
+      return static_cast<std::uint32_t>(static_cast<const RawSample*>(data)->data.size());
+    };
   }
   void* createData() override { return new RawSample(); }
   void deleteData(void* data) override { delete static_cast<RawSample*>(data); }
@@ -81,12 +83,13 @@ std::optional<std::uint32_t> known_max_size(const std::string& type_name) {
 }
 
 std::int64_t to_ns(const rtps::Time_t& t) {
-  return static_cast<std::int64_t>(t.seconds()) * 1000000000LL + static_cast<std::int64_t>(t.nanosec());
+  return static_cast<std::int64_t>(t.seconds()) * 1000000000LL +
+         static_cast<std::int64_t>(t.nanosec());
 }
 
 std::string where(const detail::ParticipantCore& p, const RawReaderOptions& o) {
-  return p.name() + " (DDS domain " + std::to_string(p.domain_id()) + ") topic " + o.dds_topic + " (type " +
-         o.type_name + ")";
+  return p.name() + " (DDS domain " + std::to_string(p.domain_id()) + ") topic " + o.dds_topic +
+         " (type " + o.type_name + ")";
 }
 
 }  // namespace
@@ -104,18 +107,23 @@ class RawReader::Listener final : public dds::DataReaderListener {
       if (!info.valid_data) continue;
       scratch_.source_timestamp_ns = to_ns(info.source_timestamp);
       scratch_.reception_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                  std::chrono::system_clock::now().time_since_epoch()).count();
+                                  std::chrono::system_clock::now().time_since_epoch())
+                                  .count();
       on_sample_(std::move(scratch_));
       scratch_ = RawSample{};
     }
   }
-  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) override {
+  void on_subscription_matched(dds::DataReader*,
+                               const dds::SubscriptionMatchedStatus& status) override {
     std::lock_guard lock(mutex_);
     current_ = static_cast<std::size_t>(status.current_count);
     total_ = static_cast<std::size_t>(status.total_count);
   }
-  void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& status) override {
-    std::fprintf(stderr, "fahv::transport: %s: a writer offers a QoS incompatible with this reader's (policy id %u).\n",
+  void on_requested_incompatible_qos(dds::DataReader*,
+                                     const dds::RequestedIncompatibleQosStatus& status) override {
+    std::fprintf(stderr,
+                 "fahv::transport: %s: a writer offers a QoS incompatible with this reader's "
+                 "(policy id %u).\n",
                  what_.c_str(), static_cast<unsigned>(status.last_policy_id));
   }
   void on_sample_lost(dds::DataReader*, const dds::SampleLostStatus& status) override {
@@ -141,7 +149,8 @@ class RawReader::Listener final : public dds::DataReaderListener {
   std::size_t total_ = 0;
 };
 
-RawReader::RawReader(Participant& participant, RawReaderOptions options, std::function<void(RawSample&&)> on_sample)
+RawReader::RawReader(Participant& participant, RawReaderOptions options,
+                     std::function<void(RawSample&&)> on_sample)
     : participant_(participant.core()), options_(std::move(options)) {
   const std::string what = where(*participant_, options_);
   listener_ = std::make_unique<Listener>(what, std::move(on_sample));
@@ -154,9 +163,10 @@ RawReader::RawReader(Participant& participant, RawReaderOptions options, std::fu
     if (dp.find_type(options_.type_name)->getName() == options_.type_name &&
         dynamic_cast<RawType*>(dp.find_type(options_.type_name).get()) == nullptr) {
       if (dp.unregister_type(options_.type_name) != ReturnCode_t::RETCODE_OK) {
-        throw std::runtime_error("fahv::transport: " + what +
-                                 ": could not replace the registered type by the raw-bytes type (the type is in use "
-                                 "by another endpoint of this participant).");
+        throw std::runtime_error(
+            "fahv::transport: " + what +
+            ": could not replace the registered type by the raw-bytes type (the type is in use "
+            "by another endpoint of this participant).");
       }
     }
   }
@@ -164,7 +174,8 @@ RawReader::RawReader(Participant& participant, RawReaderOptions options, std::fu
     dds::TypeSupport raw(new RawType(options_.type_name, max_size.value_or(kUnknownTypeInitialSize),
                                      max_size.has_value()));
     if (raw.register_type(&dp) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("fahv::transport: " + what + ": could not register the raw-bytes type.");
+      throw std::runtime_error("fahv::transport: " + what +
+                               ": could not register the raw-bytes type.");
     }
   }
 
@@ -176,12 +187,15 @@ RawReader::RawReader(Participant& participant, RawReaderOptions options, std::fu
     q.data_sharing().off();
     q.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   }
-  const dds::StatusMask mask = dds::StatusMask::data_available() << dds::StatusMask::subscription_matched()
-                               << dds::StatusMask::requested_incompatible_qos() << dds::StatusMask::sample_lost();
+  const dds::StatusMask mask = dds::StatusMask::data_available()
+                               << dds::StatusMask::subscription_matched()
+                               << dds::StatusMask::requested_incompatible_qos()
+                               << dds::StatusMask::sample_lost();
   reader_ = participant_->subscriber().create_datareader(&topic, q, listener_.get(), mask);
   if (reader_ == nullptr) {
-    throw std::runtime_error("fahv::transport: " + what + ": could not create the raw reader (QoS profile " +
-                             std::string(to_string(options_.profile)) + "): Fast DDS rejected the QoS or the topic.");
+    throw std::runtime_error(
+        "fahv::transport: " + what + ": could not create the raw reader (QoS profile " +
+        std::string(to_string(options_.profile)) + "): Fast DDS rejected the QoS or the topic.");
   }
 }
 
@@ -190,8 +204,12 @@ RawReader::~RawReader() {
   participant_->subscriber().delete_datareader(reader_);
 }
 
-std::size_t RawReader::matched_count() const { return listener_->current(); }
-std::size_t RawReader::total_matched() const { return listener_->total(); }
+std::size_t RawReader::matched_count() const {
+  return listener_->current();
+}
+std::size_t RawReader::total_matched() const {
+  return listener_->total();
+}
 
 // ---- WriterDiscovery -----------------------------------------------------------
 
@@ -199,7 +217,8 @@ class WriterDiscovery::Listener final : public dds::DomainParticipantListener {
  public:
   explicit Listener(dds::DomainParticipantListener* previous) : previous_(previous) {}
 
-  void on_participant_discovery(dds::DomainParticipant* p, rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(dds::DomainParticipant* p,
+                                rtps::ParticipantDiscoveryInfo&& info) override {
     if (previous_ != nullptr) previous_->on_participant_discovery(p, std::move(info));
   }
   void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
@@ -271,8 +290,10 @@ std::string dds_type_from_ros(const std::string& ros_type) {
   std::string prefix = ros_type.substr(0, last);
   std::string out;
   for (char c : prefix) {
-    if (c == '/') out += "::";
-    else out += c;
+    if (c == '/')
+      out += "::";
+    else
+      out += c;
   }
   return out + "::dds_::" + ros_type.substr(last + 1) + "_";
 }

@@ -33,14 +33,14 @@ class DomainParticipantListener;
 namespace fahv::transport {
 
 struct RawSample {
-  std::vector<std::byte> data;        // serialized CDR, encapsulation header included
+  std::vector<std::byte> data;           // serialized CDR, encapsulation header included
   std::int64_t source_timestamp_ns = 0;  // writer's clock (DDS source timestamp)
   std::int64_t reception_ns = 0;         // local system clock when taken
 };
 
 struct RawReaderOptions {
-  std::string dds_topic;   // "rt/fahv/plant/state"
-  std::string type_name;   // DDS type name, "fahv_msgs::msg::dds_::PlantState_"
+  std::string dds_topic;                      // "rt/fahv/plant/state"
+  std::string type_name;                      // DDS type name, "fahv_msgs::msg::dds_::PlantState_"
   QosProfile profile = QosProfile::lockstep;  // lockstep / lookahead: reliable; best_effort
   // Reader history KEEP_ALL (bounded by the profile's resource limits) even for
   // the clock profile, so a burst is not collapsed to its last sample.
@@ -52,7 +52,8 @@ class RawReader {
   // `on_sample` runs on a Fast DDS thread for every valid sample: keep it short
   // (the recorder only pushes to a queue). Throws std::runtime_error naming the
   // topic and type on failure.
-  RawReader(Participant& participant, RawReaderOptions options, std::function<void(RawSample&&)> on_sample);
+  RawReader(Participant& participant, RawReaderOptions options,
+            std::function<void(RawSample&&)> on_sample);
   ~RawReader();
   RawReader(const RawReader&) = delete;
   RawReader& operator=(const RawReader&) = delete;

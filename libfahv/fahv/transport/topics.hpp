@@ -44,6 +44,8 @@ inline constexpr std::string_view recorder = "recorder_node";
 }  // namespace node
 
 namespace topic {
+// One topic per entry, fields in TopicInfo order.
+// clang-format off
 inline constexpr TopicInfo plant_state{
     "rt/fahv/plant/state", "/fahv/plant/state", "fahv_msgs/msg/PlantState",
     "fahv_msgs::msg::dds_::PlantState_", node::plant, QosProfile::lockstep};
@@ -59,8 +61,10 @@ inline constexpr TopicInfo clock{
 
 inline constexpr std::array<TopicInfo, 4> all{plant_state, reference, control, clock};
 
-// Batch feeds for the recorder: the samples of state, reference, control, 64 per
-// message ("_batch" is a hidden name token for ros2 topic list).
+// Batch feeds: the samples of state, reference, control, up to 64 per message,
+// for the recorder (the reference feed also carries the look-ahead window to
+// the plant and the controller). "_batch" is a hidden name token for ros2
+// topic list.
 inline constexpr TopicInfo plant_state_batch{
     "rt/fahv/_batch/plant/state", "/fahv/_batch/plant/state", "fahv_msgs/msg/PlantStateBatch",
     "fahv_msgs::msg::dds_::PlantStateBatch_", node::plant, QosProfile::batch};
@@ -70,14 +74,14 @@ inline constexpr TopicInfo control_batch{
 inline constexpr TopicInfo reference_batch{
     "rt/fahv/_batch/reference", "/fahv/_batch/reference", "fahv_msgs/msg/ReferenceBatch",
     "fahv_msgs::msg::dds_::ReferenceBatch_", node::reference, QosProfile::batch};
+// clang-format on
 /// Each batch feed and the per-step topic whose samples it carries.
 struct BatchFeed {
   TopicInfo batch;
   TopicInfo per_step;
 };
-inline constexpr std::array<BatchFeed, 3> batch_feeds{{{plant_state_batch, plant_state},
-                                                       {reference_batch, reference},
-                                                       {control_batch, control}}};
+inline constexpr std::array<BatchFeed, 3> batch_feeds{
+    {{plant_state_batch, plant_state}, {reference_batch, reference}, {control_batch, control}}};
 /// The batch feed of a per-step topic, if it has one.
 constexpr std::optional<TopicInfo> batch_feed_of(const TopicInfo& per_step) {
   for (const BatchFeed& f : batch_feeds) {

@@ -15,7 +15,8 @@ std::map<std::string, std::string> corner(double aero, double geometry) {
   std::map<std::string, std::string> r;
   for (const char* c : {"CL_alpha", "CL_delta_e", "CL_0", "CD_alpha2", "CD_alpha", "CD_delta_e2",
                         "CD_delta_e", "CD_0", "CM_alpha2", "CM_alpha", "CM_0", "c_e"}) {
-    r["    " + std::string(c) + ": 1.0\n"] = "    " + std::string(c) + ": " + std::to_string(aero) + "\n";
+    r["    " + std::string(c) + ": 1.0\n"] =
+        "    " + std::string(c) + ": " + std::to_string(aero) + "\n";
   }
   r["    S: 1.0\n"] = "    S: " + std::to_string(geometry) + "\n";
   r["    cbar: 1.0\n"] = "    cbar: " + std::to_string(geometry) + "\n";
@@ -50,7 +51,8 @@ void expect_finished_within(const Outcome& o, double ev, double eh) {
 }
 
 TEST(ClosedLoopAcceptance, AsmcHoldsCaseIINominalWithinTheBounds) {
-  const auto o = fly("case2_asmc", 178, {"--case", "case2", "--controller", "asmc", "--horizon", "20"});
+  const auto o =
+      fly("case2_asmc", 178, {"--case", "case2", "--controller", "asmc", "--horizon", "20"});
   expect_finished_within(o, kMaxEV, kMaxEH);
 }
 

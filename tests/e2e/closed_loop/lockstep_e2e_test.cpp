@@ -63,8 +63,9 @@ TEST(LockstepE2E, TwoDistributedRunsRecordIdenticalValues) {
 void expect_others_stop_after_kill(const std::string& victim, int domain) {
   const auto dir = fresh_dir("kill_" + victim);
   const auto config = write_sim_config(dir);
-  std::vector<std::string> common = {"--config", config.string(), "--gains", shared_gains().string(),
-                                     "--domain", std::to_string(domain), "--horizon", "120"};
+  std::vector<std::string> common = {
+      "--config", config.string(),        "--gains",   shared_gains().string(),
+      "--domain", std::to_string(domain), "--horizon", "120"};
   ProcessGroup g(dir);
   std::map<std::string, std::size_t> idx;
   for (const std::string exe : {"reference_node", "controller_node", "plant_node"}) {
@@ -106,7 +107,8 @@ TEST(LockstepE2E, KillMinus9OfTheReferenceStopsTheOthersWithin2s) {
 
 TEST(LockstepE2E, StartUpTimeoutNamesTheMissingPeers) {
   const auto dir = fresh_dir("startup");
-  const auto config = write_sim_config(dir, {{"startup_timeout_s: 30.0", "startup_timeout_s: 1.0"}});
+  const auto config =
+      write_sim_config(dir, {{"startup_timeout_s: 30.0", "startup_timeout_s: 1.0"}});
   ProcessGroup g(dir);
   const auto p = g.start("plant_node", {bin("plant_node/plant_node"), "--config", config.string(),
                                         "--gains", shared_gains().string(), "--domain", "176"});
@@ -114,10 +116,14 @@ TEST(LockstepE2E, StartUpTimeoutNamesTheMissingPeers) {
   EXPECT_EQ(g.exit_code(p), 2);
   const std::string log = g.log(p);
   EXPECT_NE(log.find("peers missing after 1 s"), std::string::npos) << log;
-  EXPECT_NE(log.find("no subscriber matched on rt/fahv/plant/state (missing: controller_node)"), std::string::npos)
+  EXPECT_NE(log.find("no subscriber matched on rt/fahv/plant/state (missing: controller_node)"),
+            std::string::npos)
       << log;
-  EXPECT_NE(log.find("no subscriber matched on rt/clock (missing: reference_node)"), std::string::npos) << log;
-  EXPECT_NE(log.find("no publisher matched on rt/fahv/_batch/reference (missing: reference_node)"), std::string::npos)
+  EXPECT_NE(log.find("no subscriber matched on rt/clock (missing: reference_node)"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("no publisher matched on rt/fahv/_batch/reference (missing: reference_node)"),
+            std::string::npos)
       << log;
 }
 
@@ -125,9 +131,9 @@ TEST(LockstepE2E, BadConfigurationIsAClearErrorNamingFileAndKey) {
   const auto dir = fresh_dir("badcfg");
   const auto config = write_sim_config(dir, {{"control_period_s: 0.001", "control_period_s: -1"}});
   ProcessGroup g(dir);
-  const auto c = g.start("controller_node", {bin("controller_node/controller_node"), "--config",
-                                             config.string(), "--gains", shared_gains().string(),
-                                             "--domain", "177"});
+  const auto c = g.start("controller_node",
+                         {bin("controller_node/controller_node"), "--config", config.string(),
+                          "--gains", shared_gains().string(), "--domain", "177"});
   ASSERT_TRUE(g.wait_all(10s));
   EXPECT_EQ(g.exit_code(c), 1);
   EXPECT_NE(g.log(c).find(config.string() + ": key 'loop.control_period_s' = '-1'"),

@@ -2,7 +2,6 @@
 // and the recorder as separate processes, each test on its own DDS domain
 // (150-159).
 #include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <chrono>
@@ -20,16 +19,15 @@
 
 #include "../../integration/recording/mini_json.hpp"
 #include "../../integration/recording/npm_check.hpp"
+#include "child_process.hpp"
 #include "fahv/recording/mcap_reader.hpp"
 #include "fahv/transport/topics.hpp"
 #include "fahv_msgs/msg/PlantStatePubSubTypes.h"
-#include "child_process.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-using fahv::testing::ChildProcess;
 using fahv::recording::McapReader;
 using fahv::recording::MessageView;
 using fahv::recording::SummarySource;
@@ -41,8 +39,11 @@ using fahv::recording::testing::quote;
 using fahv::recording::testing::require_npm_reader;
 using fahv::recording::testing::run_command;
 using fahv::recording::testing::run_node_verifier;
+using fahv::testing::ChildProcess;
 
-std::string bin(const std::string& node) { return std::string(FAHV_BINARY_DIR) + "/" + node + "/" + node; }
+std::string bin(const std::string& node) {
+  return std::string(FAHV_BINARY_DIR) + "/" + node + "/" + node;
+}
 
 // A number of the loop section of the shipped sim.yaml, e.g. "control_period_s".
 double config_loop_value(const std::string& key) {
@@ -52,15 +53,17 @@ double config_loop_value(const std::string& key) {
   if (!std::regex_search(text, m, std::regex(key + R"(:\s*([0-9.eE+-]+))"))) return 0.0;
   return std::stod(m[1]);
 }
-double config_period_s() { return config_loop_value("control_period_s"); }
+double config_period_s() {
+  return config_loop_value("control_period_s");
+}
 
 // A distributed run in its own folder: gains, logs, trace, recording.
 class Flight {
  public:
-  Flight(const std::string& name, int domain, double horizon_s) : dir_(fresh_dir("e2e_" + name)), domain_(domain),
-                                                               horizon_(horizon_s) {
-    const CommandResult r = run_command(quote(bin("synthesis_tool")) + " --out " + quote(gains().string()) +
-                                            " --quiet", true);
+  Flight(const std::string& name, int domain, double horizon_s)
+      : dir_(fresh_dir("e2e_" + name)), domain_(domain), horizon_(horizon_s) {
+    const CommandResult r = run_command(
+        quote(bin("synthesis_tool")) + " --out " + quote(gains().string()) + " --quiet", true);
     if (r.exit_code != 0) throw std::runtime_error("synthesis_tool failed: " + r.out);
   }
   ~Flight() {
@@ -74,14 +77,16 @@ class Flight {
   const fs::path& dir() const { return dir_; }
 
   ChildProcess& start_recorder(std::vector<std::string> extra = {}) {
-    std::vector<std::string> argv{bin("recorder_node"), "--domain", std::to_string(domain_), "--out", mcap().string()};
+    std::vector<std::string> argv{bin("recorder_node"), "--domain", std::to_string(domain_),
+                                  "--out", mcap().string()};
     argv.insert(argv.end(), extra.begin(), extra.end());
     return start("recorder_node", argv);
   }
   // reference, controller and plant (with --trace), all --with-recorder.
   void start_nodes() {
-    std::vector<std::string> common{"--gains", gains().string(), "--domain", std::to_string(domain_), "--horizon",
-                                    std::to_string(horizon_), "--with-recorder"};
+    std::vector<std::string> common{
+        "--gains",   gains().string(),         "--domain",       std::to_string(domain_),
+        "--horizon", std::to_string(horizon_), "--with-recorder"};
     auto cmd = [&](const std::string& node, std::vector<std::string> extra) {
       std::vector<std::string> argv{bin(node)};
       argv.insert(argv.end(), common.begin(), common.end());
@@ -155,7 +160,8 @@ TraceCsv read_csv(const fs::path& file) {
 }
 
 template <class T>
-T cdr_at(std::span<const std::byte> d, std::size_t offset) {  // little-endian CDR, offset after the header
+T cdr_at(std::span<const std::byte> d,
+         std::size_t offset) {  // little-endian CDR, offset after the header
   T v{};
   std::memcpy(&v, d.data() + 4 + offset, sizeof(T));
   return v;
@@ -172,7 +178,8 @@ std::map<std::string, std::uint64_t> counts_by_topic(const McapReader& r) {
 
 std::map<std::string, std::uint64_t> counted_by_scan(const McapReader& r) {
   std::map<std::string, std::uint64_t> out;
-  r.for_each_message([&](const MessageView& m) { ++out[r.summary().channels.at(m.channel_id).topic]; });
+  r.for_each_message(
+      [&](const MessageView& m) { ++out[r.summary().channels.at(m.channel_id).topic]; });
   return out;
 }
 
@@ -264,7 +271,8 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
     EXPECT_EQ(root["topics"][topic]["messages"].items.size(), count) << topic;
   }
   const Json& msgs = root["topics"]["/fahv/plant/state"]["messages"];
-  for (std::size_t k : {std::size_t{0}, std::size_t{1}, static_cast<std::size_t>(n / 2), static_cast<std::size_t>(n)}) {
+  for (std::size_t k : {std::size_t{0}, std::size_t{1}, static_cast<std::size_t>(n / 2),
+                        static_cast<std::size_t>(n)}) {
     const Json& d = msgs.items.at(k)["data"];
     ASSERT_EQ(d["step"].number(), static_cast<double>(k));
     EXPECT_EQ(d["t"].number(), std::stod(trace.rows[k][ct])) << "step " << k;
@@ -296,7 +304,8 @@ TEST(RecorderE2E, KilledPlantMidRunRecorderFinalizesWithinThreeSeconds) {
   ASSERT_TRUE(run.wait_mcap_size(64 * 1024, 60s)) << "no data recorded\n" << run.logs();
   run.proc("plant_node").signal(SIGKILL);
   const auto rc = recorder.wait_for(3500ms);
-  ASSERT_TRUE(rc.has_value()) << "recorder_node did not finalize after the plant was killed\n" << run.logs();
+  ASSERT_TRUE(rc.has_value()) << "recorder_node did not finalize after the plant was killed\n"
+                              << run.logs();
   EXPECT_EQ(*rc, 3) << "exit code 3: a lockstep peer was lost\n" << run.logs();
   const McapReader reader(run.mcap());
   EXPECT_EQ(reader.summary().source, SummarySource::summary) << reader.summary().recovery_reason;

@@ -3,11 +3,11 @@
 // gains from the real synthesis_tool, and the three nodes on one DDS domain.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <map>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "process_group.hpp"
 
@@ -15,9 +15,9 @@ namespace fahv::e2e {
 
 /// The shipped sim.yaml with absolute file paths and `replace` applied
 /// (each key: an exact line fragment of the shipped file, value: its replacement).
-inline std::filesystem::path write_sim_config(const std::filesystem::path& dir,
-                                              const std::map<std::string, std::string>& replace = {},
-                                              const std::string& name = "sim.yaml") {
+inline std::filesystem::path write_sim_config(
+    const std::filesystem::path& dir, const std::map<std::string, std::string>& replace = {},
+    const std::string& name = "sim.yaml") {
   std::string text = read_file(FAHV_CONFIG_DIR "/sim.yaml");
   auto sub = [&](const std::string& from, const std::string& to) {
     const auto pos = text.find(from);
@@ -37,8 +37,8 @@ inline std::filesystem::path shared_gains() {
   static const std::filesystem::path gains = [] {
     const auto dir = fresh_dir("gains");
     const auto out = dir / "gains.yaml";
-    const std::string cmd = bin("synthesis_tool/synthesis_tool") + " --quiet --out " + out.string() +
-                            " > " + (dir / "synthesis.log").string() + " 2>&1";
+    const std::string cmd = bin("synthesis_tool/synthesis_tool") + " --quiet --out " +
+                            out.string() + " > " + (dir / "synthesis.log").string() + " 2>&1";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("synthesis_tool failed: " + cmd);
     return out;
   }();
@@ -54,14 +54,16 @@ struct DistributedRun {
 };
 
 /// Flies the three nodes to the end (or `timeout`), on `domain`.
-inline DistributedRun fly_distributed(const std::filesystem::path& dir, const std::filesystem::path& config,
-                                      int domain, const std::vector<std::string>& extra,
-                                      std::chrono::milliseconds timeout = std::chrono::seconds(120)) {
+inline DistributedRun fly_distributed(
+    const std::filesystem::path& dir, const std::filesystem::path& config, int domain,
+    const std::vector<std::string>& extra,
+    std::chrono::milliseconds timeout = std::chrono::seconds(120)) {
   DistributedRun run;
   run.dir = dir;
   run.trace = dir / "trace.csv";
   run.summary_json = dir / "summary.json";
-  std::vector<std::string> common = {"--config", config.string(), "--gains", shared_gains().string(),
+  std::vector<std::string> common = {"--config", config.string(),
+                                     "--gains",  shared_gains().string(),
                                      "--domain", std::to_string(domain)};
   common.insert(common.end(), extra.begin(), extra.end());
   ProcessGroup g(dir);
@@ -73,9 +75,9 @@ inline DistributedRun fly_distributed(const std::filesystem::path& dir, const st
   };
   const auto r = g.start("reference_node", with("reference_node/reference_node", {}));
   const auto c = g.start("controller_node", with("controller_node/controller_node", {}));
-  const auto p = g.start("plant_node", with("plant_node/plant_node",
-                                            {"--trace", run.trace.string(), "--summary-json",
-                                             run.summary_json.string(), "--no-progress"}));
+  const auto p = g.start(
+      "plant_node", with("plant_node/plant_node", {"--trace", run.trace.string(), "--summary-json",
+                                                   run.summary_json.string(), "--no-progress"}));
   EXPECT_TRUE(g.wait_all(timeout)) << "the run did not end within the timeout";
   g.kill_all();
   run.plant_code = g.exit_code(p);

@@ -21,9 +21,9 @@ namespace fahv::e2e {
 
 inline std::filesystem::path fresh_dir(const std::string& name) {
   std::random_device rd;
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("fahv_e2e_" + name + "_" + std::to_string(::getpid()) + "_" +
-                    std::to_string(rd() % 100000));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("fahv_e2e_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(rd() % 100000));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -36,7 +36,9 @@ inline std::string read_file(const std::filesystem::path& p) {
   return ss.str();
 }
 
-inline std::string bin(const std::string& rel) { return std::string(FAHV_BINARY_DIR) + "/" + rel; }
+inline std::string bin(const std::string& rel) {
+  return std::string(FAHV_BINARY_DIR) + "/" + rel;
+}
 
 class ProcessGroup {
  public:

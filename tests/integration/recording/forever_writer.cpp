@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   for (std::uint64_t k = 0;; ++k) {
     run.step(k);
-    for (auto& t : run.topics) t.messages.clear();  // keep memory flat: expected values are not needed here
+    for (auto& t : run.topics)
+      t.messages.clear();  // keep memory flat: expected values are not needed here
     if (k % 50 == 49) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }

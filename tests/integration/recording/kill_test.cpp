@@ -21,7 +21,8 @@ TEST(KillDashNine, RecoveryReadsEveryCompleteChunk) {
   const auto dir = fresh_dir("kill");
   const auto file = dir / "killed.mcap";
   // stdout (the writer's progress) goes to a log next to the file.
-  fahv::testing::ChildProcess child("mcap_forever_writer", {FAHV_FOREVER_WRITER, file.string()}, dir / "writer.log");
+  fahv::testing::ChildProcess child("mcap_forever_writer", {FAHV_FOREVER_WRITER, file.string()},
+                                    dir / "writer.log");
 
   // Wait until several chunks are on disk.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -29,12 +30,13 @@ TEST(KillDashNine, RecoveryReadsEveryCompleteChunk) {
   while (std::chrono::steady_clock::now() < deadline) {
     const auto size = std::filesystem::file_size(file, ec);
     if (!ec && size > 200 * 1024) break;
-    ASSERT_TRUE(child.running()) << "the writer exited early with code " << child.exit_code().value_or(-1) << ": "
-                                 << child.log_text();
+    ASSERT_TRUE(child.running()) << "the writer exited early with code "
+                                 << child.exit_code().value_or(-1) << ": " << child.log_text();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ASSERT_EQ(child.kill_and_reap(), 128 + SIGKILL);
-  ASSERT_GT(std::filesystem::file_size(file), 200U * 1024U) << "the writer did not produce chunks in 30 s";
+  ASSERT_GT(std::filesystem::file_size(file), 200U * 1024U)
+      << "the writer did not produce chunks in 30 s";
 
   // C++: no footer, so the summary comes from the recovery scan.
   const McapReader reader(file);

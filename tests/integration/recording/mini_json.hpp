@@ -29,7 +29,8 @@ struct Json {
     if (kind == Kind::object) {
       for (const auto& [k, v] : fields) v.flatten(prefix.empty() ? k : prefix + "." + k, out);
     } else if (kind == Kind::array) {
-      for (std::size_t i = 0; i < items.size(); ++i) items[i].flatten(prefix + "." + std::to_string(i), out);
+      for (std::size_t i = 0; i < items.size(); ++i)
+        items[i].flatten(prefix + "." + std::to_string(i), out);
     } else {
       out[prefix] = this;
     }
@@ -51,7 +52,8 @@ class JsonParser {
     throw std::runtime_error("JSON: " + what + " at offset " + std::to_string(p_));
   }
   void ws() {
-    while (p_ < s_.size() && (s_[p_] == ' ' || s_[p_] == '\n' || s_[p_] == '\r' || s_[p_] == '\t')) ++p_;
+    while (p_ < s_.size() && (s_[p_] == ' ' || s_[p_] == '\n' || s_[p_] == '\r' || s_[p_] == '\t'))
+      ++p_;
   }
   char peek() {
     ws();
@@ -70,13 +72,28 @@ class JsonParser {
       if (c == '\\') {
         const char e = s_.at(p_++);
         switch (e) {
-          case 'n': out += '\n'; break;
-          case 't': out += '\t'; break;
-          case 'r': out += '\r'; break;
-          case 'b': out += '\b'; break;
-          case 'f': out += '\f'; break;
-          case 'u': out += static_cast<char>(std::stoi(s_.substr(p_, 4), nullptr, 16)); p_ += 4; break;
-          default: out += e; break;
+          case 'n':
+            out += '\n';
+            break;
+          case 't':
+            out += '\t';
+            break;
+          case 'r':
+            out += '\r';
+            break;
+          case 'b':
+            out += '\b';
+            break;
+          case 'f':
+            out += '\f';
+            break;
+          case 'u':
+            out += static_cast<char>(std::stoi(s_.substr(p_, 4), nullptr, 16));
+            p_ += 4;
+            break;
+          default:
+            out += e;
+            break;
         }
       } else {
         out += c;
@@ -91,12 +108,18 @@ class JsonParser {
     if (c == '{') {
       v.kind = Json::Kind::object;
       ++p_;
-      if (peek() == '}') { ++p_; return v; }
+      if (peek() == '}') {
+        ++p_;
+        return v;
+      }
       for (;;) {
         std::string k = str();
         expect(':');
         v.fields[k] = value();
-        if (peek() == ',') { ++p_; continue; }
+        if (peek() == ',') {
+          ++p_;
+          continue;
+        }
         expect('}');
         return v;
       }
@@ -104,10 +127,16 @@ class JsonParser {
     if (c == '[') {
       v.kind = Json::Kind::array;
       ++p_;
-      if (peek() == ']') { ++p_; return v; }
+      if (peek() == ']') {
+        ++p_;
+        return v;
+      }
       for (;;) {
         v.items.push_back(value());
-        if (peek() == ',') { ++p_; continue; }
+        if (peek() == ',') {
+          ++p_;
+          continue;
+        }
         expect(']');
         return v;
       }
@@ -118,12 +147,17 @@ class JsonParser {
       return v;
     }
     const std::size_t start = p_;
-    while (p_ < s_.size() && std::string_view(",]} \n\r\t").find(s_[p_]) == std::string_view::npos) ++p_;
+    while (p_ < s_.size() && std::string_view(",]} \n\r\t").find(s_[p_]) == std::string_view::npos)
+      ++p_;
     v.text = s_.substr(start, p_ - start);
-    if (v.text == "null") v.kind = Json::Kind::null;
-    else if (v.text == "true" || v.text == "false") v.kind = Json::Kind::boolean;
-    else if (v.text.empty()) fail("unexpected character");
-    else v.kind = Json::Kind::number;
+    if (v.text == "null")
+      v.kind = Json::Kind::null;
+    else if (v.text == "true" || v.text == "false")
+      v.kind = Json::Kind::boolean;
+    else if (v.text.empty())
+      fail("unexpected character");
+    else
+      v.kind = Json::Kind::number;
     return v;
   }
   const std::string& s_;

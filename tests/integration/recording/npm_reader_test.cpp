@@ -15,7 +15,8 @@
 
 namespace fahv::recording::testing {
 
-void expect_node_matches(const Json& root, const std::vector<SyntheticTopic>& topics, std::size_t max_messages) {
+void expect_node_matches(const Json& root, const std::vector<SyntheticTopic>& topics,
+                         std::size_t max_messages) {
   const Json& jt = root["topics"];
   for (const auto& t : topics) {
     SCOPED_TRACE(t.topic);
@@ -34,12 +35,13 @@ void expect_node_matches(const Json& root, const std::vector<SyntheticTopic>& to
       ASSERT_EQ(got["logTime"].text, std::to_string(want.log_time)) << "message " << i;
       std::map<std::string, const Json*> flat;
       got["data"].flatten("", flat);
-      ASSERT_EQ(flat.size(), want.values.numbers.size() + want.values.integers.size() + want.values.strings.size())
+      ASSERT_EQ(flat.size(), want.values.numbers.size() + want.values.integers.size() +
+                                 want.values.strings.size())
           << "message " << i;
       for (const auto& [path, v] : want.values.numbers) {
         ASSERT_TRUE(flat.count(path)) << path;
-        ASSERT_EQ(std::stod(flat[path]->text), v) << t.topic << " message " << i << " field " << path << " text "
-                                                  << flat[path]->text;
+        ASSERT_EQ(std::stod(flat[path]->text), v)
+            << t.topic << " message " << i << " field " << path << " text " << flat[path]->text;
       }
       for (const auto& [path, v] : want.values.integers) {
         ASSERT_TRUE(flat.count(path)) << path;
@@ -89,7 +91,11 @@ TEST_P(NpmReader, DecodesEveryValueTheCppWriterWrote) {
 
 INSTANTIATE_TEST_SUITE_P(AllCompressions, NpmReader,
                          ::testing::Values(Compression::zstd, Compression::lz4, Compression::none),
-                         [](const auto& info) { return std::string(info.param == Compression::none ? "none" : compression_name(info.param)); });
+                         [](const auto& info) {
+                           return std::string(info.param == Compression::none
+                                                  ? "none"
+                                                  : compression_name(info.param));
+                         });
 
 TEST(NpmReader, QosMetadataAndSchemaTextReachTheReader) {
   require_npm_reader();

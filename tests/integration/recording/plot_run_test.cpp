@@ -25,10 +25,15 @@ TEST(PlotRun, ExportThenPlotWritesEveryFigure) {
     SyntheticRun run(w);
     for (std::uint64_t k = 0; k < 300; ++k) run.step(k);
   }
-  const auto exp = run_command(quote(FAHV_BAG) + " export " + quote(file.string()) + " --csv " + quote((dir / "csv").string()), true);
+  const auto exp = run_command(quote(FAHV_BAG) + " export " + quote(file.string()) + " --csv " +
+                                   quote((dir / "csv").string()),
+                               true);
   ASSERT_EQ(exp.exit_code, 0) << exp.out;
   const auto plant_header = first_line(dir / "csv" / "fahv_plant_state.csv");
-  EXPECT_EQ(plant_header.rfind("log_time [s],stamp.sec,stamp.nanosec,step,t [s],x.h [ft],x.V [ft/s],x.alpha [rad]", 0), 0U)
+  EXPECT_EQ(
+      plant_header.rfind(
+          "log_time [s],stamp.sec,stamp.nanosec,step,t [s],x.h [ft],x.V [ft/s],x.alpha [rad]", 0),
+      0U)
       << plant_header;
   EXPECT_NE(first_line(dir / "csv" / "fahv_control.csv").find("controller [-]"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir / "csv" / "clock.csv"));
@@ -36,8 +41,8 @@ TEST(PlotRun, ExportThenPlotWritesEveryFigure) {
   const std::string script = std::string(FAHV_SOURCE_DIR) + "/scripts/plot_run.sh";
   const auto plot = run_command(quote(script) + " " + quote(dir.string()), true);
   ASSERT_EQ(plot.exit_code, 0) << plot.out;
-  for (const char* name : {"velocity", "altitude", "velocity_error", "altitude_error", "angles", "inputs",
-                           "sliding_surface", "rho_hat"})
+  for (const char* name : {"velocity", "altitude", "velocity_error", "altitude_error", "angles",
+                           "inputs", "sliding_surface", "rho_hat"})
     for (const char* ext : {".png", ".svg"}) {
       const auto p = dir / "plots" / (std::string(name) + ext);
       ASSERT_TRUE(std::filesystem::exists(p)) << p;
@@ -72,7 +77,8 @@ TEST(PlotRun, BagInfoOnTruncatedFileSaysRecovery) {
   const auto cut = run_command(quote(FAHV_BAG) + " info " + quote(file.string()), true);
   ASSERT_EQ(cut.exit_code, 0) << cut.out;
   EXPECT_NE(cut.out.find("RECOVERY"), std::string::npos) << cut.out;
-  const auto bad = run_command(quote(FAHV_BAG) + " info " + quote((dir / "nope.mcap").string()), true);
+  const auto bad =
+      run_command(quote(FAHV_BAG) + " info " + quote((dir / "nope.mcap").string()), true);
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.out.find("nope.mcap"), std::string::npos) << bad.out;
   std::filesystem::remove_all(dir);

@@ -59,14 +59,16 @@ struct SyntheticTopic {
   std::vector<ExpectedMessage> messages;
 };
 
-inline void stamp(CdrWriter& w, Expected& e, const std::string& prefix, std::int32_t sec, std::uint32_t nsec) {
+inline void stamp(CdrWriter& w, Expected& e, const std::string& prefix, std::int32_t sec,
+                  std::uint32_t nsec) {
   w.put<std::int32_t>(sec);
   w.put<std::uint32_t>(nsec);
   e.integers[prefix + ".sec"] = std::to_string(sec);
   e.integers[prefix + ".nanosec"] = std::to_string(nsec);
 }
 
-inline void doubles(CdrWriter& w, Expected& e, const std::string& name, const std::vector<double>& v) {
+inline void doubles(CdrWriter& w, Expected& e, const std::string& name,
+                    const std::vector<double>& v) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     w.put<double>(v[i]);
     e.numbers[name + "." + std::to_string(i)] = v[i];
@@ -90,7 +92,8 @@ class SyntheticRun {
   explicit SyntheticRun(McapWriter& w) : writer_(w) {
     const auto idl = default_idl_dir();
     const auto qos = std::string(
-        "- history: 3\n  depth: 10\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 2147483647\n    nsec: 4294967295\n");
+        "- history: 3\n  depth: 10\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: "
+        "2147483647\n    nsec: 4294967295\n");
     auto add = [&](const std::string& topic, const std::string& type) {
       const auto sid = w.add_schema(type, "ros2msg", build_ros2msg_schema(idl, type));
       SyntheticTopic t;
@@ -117,8 +120,9 @@ class SyntheticRun {
       stamp(w, e, "stamp", sec, nsec);
       uint64_field(w, e, "step", k);
       double_field(w, e, "t", t);
-      doubles(w, e, "x", {85000.0 + 0.1 * kd, 7702.08 + std::sin(t), 0.0315 + 1e-17 * kd, 0.0315 - 1e-3 * t, -1e-4 * t,
-                          0.5 + 1.0 / 3.0, -kd, 1e300, -1e-300});
+      doubles(w, e, "x",
+              {85000.0 + 0.1 * kd, 7702.08 + std::sin(t), 0.0315 + 1e-17 * kd, 0.0315 - 1e-3 * t,
+               -1e-4 * t, 0.5 + 1.0 / 3.0, -kd, 1e300, -1e-300});
       doubles(w, e, "y", {7702.08 + std::sin(t), 85000.0 + 0.1 * kd});
       doubles(w, e, "u", {0.2 + t / 7.0, -0.01 * std::cos(t)});
       w.put<std::uint8_t>(static_cast<std::uint8_t>(k % 3));

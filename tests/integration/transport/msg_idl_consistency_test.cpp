@@ -17,7 +17,7 @@ namespace {
 struct Field {
   std::string type;  // IDL spelling: double, uint8, builtin_interfaces::msg::Time
   std::string name;
-  int array = 0;     // 0: scalar
+  int array = 0;  // 0: scalar
   bool operator==(const Field&) const = default;
 };
 
@@ -36,9 +36,9 @@ std::string read(const fs::path& p) {
 // .msg type -> IDL type, as rosidl maps them.
 std::string idl_type(const std::string& msg_type, const std::string& package) {
   static const std::map<std::string, std::string> primitives{
-      {"bool", "boolean"}, {"byte", "octet"},     {"char", "uint8"},     {"float32", "float"},
-      {"float64", "double"}, {"int8", "int8"},    {"uint8", "uint8"},    {"int16", "int16"},
-      {"uint16", "uint16"},  {"int32", "int32"},  {"uint32", "uint32"},  {"int64", "int64"},
+      {"bool", "boolean"},   {"byte", "octet"},  {"char", "uint8"},    {"float32", "float"},
+      {"float64", "double"}, {"int8", "int8"},   {"uint8", "uint8"},   {"int16", "int16"},
+      {"uint16", "uint16"},  {"int32", "int32"}, {"uint32", "uint32"}, {"int64", "int64"},
       {"uint64", "uint64"}};
   if (auto it = primitives.find(msg_type); it != primitives.end()) return it->second;
   const auto slash = msg_type.find('/');
@@ -55,7 +55,8 @@ std::vector<Field> parse_msg(const fs::path& p, const std::string& package) {
     if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::smatch m;
-    if (!std::regex_match(line, m, re)) throw std::runtime_error(p.string() + ": cannot parse line \"" + line + "\"");
+    if (!std::regex_match(line, m, re))
+      throw std::runtime_error(p.string() + ": cannot parse line \"" + line + "\"");
     fields.push_back({idl_type(m[1], package), m[4], m[3].matched ? std::stoi(m[3]) : 0});
   }
   return fields;
@@ -80,22 +81,26 @@ Idl parse_idl(const fs::path& p) {
   }
   Idl idl;
   const std::regex module_re(R"(module\s+([A-Za-z_][A-Za-z0-9_]*)\s*\{)");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), module_re); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), module_re);
+       it != std::sregex_iterator(); ++it) {
     idl.modules.push_back((*it)[1]);
   }
   std::smatch m;
-  if (!std::regex_search(text, m, std::regex(R"(struct\s+([A-Za-z_][A-Za-z0-9_]*)\s*\{([^}]*)\})"))) {
+  if (!std::regex_search(text, m,
+                         std::regex(R"(struct\s+([A-Za-z_][A-Za-z0-9_]*)\s*\{([^}]*)\})"))) {
     throw std::runtime_error(p.string() + ": no struct found");
   }
   idl.struct_name = m[1];
   std::string body = m[2];
   std::istringstream members(body);
   std::string decl;
-  const std::regex decl_re(R"(^\s*([A-Za-z_][A-Za-z0-9_:]*)\s+([A-Za-z_][A-Za-z0-9_]*)\s*(\[\s*(\d+)\s*\])?\s*$)");
+  const std::regex decl_re(
+      R"(^\s*([A-Za-z_][A-Za-z0-9_:]*)\s+([A-Za-z_][A-Za-z0-9_]*)\s*(\[\s*(\d+)\s*\])?\s*$)");
   while (std::getline(members, decl, ';')) {
     if (decl.find_first_not_of(" \t\r\n") == std::string::npos) continue;
     std::smatch d;
-    if (!std::regex_match(decl, d, decl_re)) throw std::runtime_error(p.string() + ": cannot parse member \"" + decl + "\"");
+    if (!std::regex_match(decl, d, decl_re))
+      throw std::runtime_error(p.string() + ": cannot parse member \"" + decl + "\"");
     idl.fields.push_back({d[1], d[2], d[4].matched ? std::stoi(d[4]) : 0});
   }
   return idl;
@@ -114,18 +119,20 @@ std::vector<fs::path> msg_files() {
 
 TEST(MsgIdlConsistency, EveryMsgHasAnIdlWithTheSameFields) {
   const auto files = msg_files();
-  ASSERT_GE(files.size(), 5u) << "expected at least Time, Clock, PlantState, Reference, Control under idl/";
+  ASSERT_GE(files.size(), 5u)
+      << "expected at least Time, Clock, PlantState, Reference, Control under idl/";
   for (const fs::path& msg : files) {
     SCOPED_TRACE(msg.string());
     const std::string package = msg.parent_path().parent_path().filename().string();
     ASSERT_EQ(msg.parent_path().filename(), "msg");
     fs::path idl_path = msg;
     idl_path.replace_extension(".idl");
-    ASSERT_TRUE(fs::exists(idl_path)) << idl_path << " is missing: every .msg needs its .idl beside it.";
+    ASSERT_TRUE(fs::exists(idl_path))
+        << idl_path << " is missing: every .msg needs its .idl beside it.";
     const auto msg_fields = parse_msg(msg, package);
     const Idl idl = parse_idl(idl_path);
-    EXPECT_EQ(idl.modules, (std::vector<std::string>{package, "msg"})) << "IDL layout must be module " << package
-                                                                         << " { module msg { struct ... }; };";
+    EXPECT_EQ(idl.modules, (std::vector<std::string>{package, "msg"}))
+        << "IDL layout must be module " << package << " { module msg { struct ... }; };";
     EXPECT_EQ(idl.struct_name, msg.stem().string());
     ASSERT_EQ(idl.fields.size(), msg_fields.size()) << "field count differs";
     for (std::size_t i = 0; i < msg_fields.size(); ++i) {

@@ -1,7 +1,8 @@
 // fahv::transport over real DDS. Each test uses its own domain id (110-120) so
 // that it can run in parallel with other tests.
-#include <gtest/gtest.h>
+#include "fahv/transport/transport.hpp"
 
+#include <gtest/gtest.h>
 #include <signal.h>
 
 #include <bit>
@@ -16,7 +17,6 @@
 
 #include "child_process.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
-#include "fahv/transport/transport.hpp"
 
 using namespace fahv::transport;
 using namespace std::chrono_literals;
@@ -44,14 +44,22 @@ bool same_array_bits(const A& a, const A& b) {
 // Doubles that a lossy path would change: NaN payload, -0, denormal, extremes.
 double tricky(int i) {
   switch (i % 8) {
-    case 0: return std::bit_cast<double>(std::uint64_t{0x7ff8dead0000beefULL});  // NaN with payload
-    case 1: return -0.0;
-    case 2: return std::numeric_limits<double>::denorm_min();
-    case 3: return std::numeric_limits<double>::max();
-    case 4: return -std::numeric_limits<double>::infinity();
-    case 5: return 1.0 / 3.0;
-    case 6: return std::nextafter(1.0, 2.0);
-    default: return -12345.678901234567 * i;
+    case 0:
+      return std::bit_cast<double>(std::uint64_t{0x7ff8dead0000beefULL});  // NaN with payload
+    case 1:
+      return -0.0;
+    case 2:
+      return std::numeric_limits<double>::denorm_min();
+    case 3:
+      return std::numeric_limits<double>::max();
+    case 4:
+      return -std::numeric_limits<double>::infinity();
+    case 5:
+      return 1.0 / 3.0;
+    case 6:
+      return std::nextafter(1.0, 2.0);
+    default:
+      return -12345.678901234567 * i;
   }
 }
 
@@ -189,7 +197,8 @@ TEST(TransportLanes, LockstepLaneIsPrivateObservableLaneIsTheDefaultPartition) {
   Writer<PlantState> observable_writer(pub, Lane::observable);
   Reader<PlantState> lockstep_reader(sub, Lane::lockstep);
   Reader<PlantState> observable_reader(sub);  // what a ROS 2 subscriber is: default partition
-  ASSERT_TRUE(wait_for_peers("test", {lockstep_writer, observable_writer, lockstep_reader, observable_reader}, 10s));
+  ASSERT_TRUE(wait_for_peers(
+      "test", {lockstep_writer, observable_writer, lockstep_reader, observable_reader}, 10s));
   std::this_thread::sleep_for(300ms);  // a wrong cross-lane match would show up by now
   EXPECT_EQ(lockstep_writer.matched_count(), 1u);
   EXPECT_EQ(observable_writer.matched_count(), 1u);
@@ -297,7 +306,8 @@ TEST(TransportPeers, WaitForPeersNamesTheMissingPublisher) {
     FAIL() << "wait_for_peers should have thrown";
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(),
-                 "controller_node: peers missing after 0.3 s: no publisher matched on rt/fahv/reference (missing: "
+                 "controller_node: peers missing after 0.3 s: no publisher matched on "
+                 "rt/fahv/reference (missing: "
                  "reference_node)");
   }
 }
@@ -314,7 +324,8 @@ TEST(TransportPeers, KilledPeerIsReportedLostWithinLease) {
   Reader<PlantState> reader(parent);
   reader.set_expected_peers({"helper_node"});
 
-  fahv::testing::ChildProcess child("transport_peer_helper", {FAHV_PEER_HELPER, std::to_string(domain), "helper_node"});
+  fahv::testing::ChildProcess child("transport_peer_helper",
+                                    {FAHV_PEER_HELPER, std::to_string(domain), "helper_node"});
   ASSERT_TRUE(wait_for_peers("test_parent_node", {reader}, 20s));
   PlantState s;
   ASSERT_TRUE(reader.wait_take(s, 5s)) << "the helper published nothing";
@@ -324,8 +335,10 @@ TEST(TransportPeers, KilledPeerIsReportedLostWithinLease) {
 
   const auto killed_at = std::chrono::steady_clock::now();
   ASSERT_EQ(child.kill_and_reap(), 128 + SIGKILL);
-  ASSERT_TRUE(parent.wait_peer_lost("helper_node", 2500ms)) << "the killed peer was not reported lost within 2.5 s";
-  const double detected_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  ASSERT_TRUE(parent.wait_peer_lost("helper_node", 2500ms))
+      << "the killed peer was not reported lost within 2.5 s";
+  const double detected_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
   std::printf("killed peer reported lost after %.3f s\n", detected_s);
   EXPECT_EQ(parent.lost_peers(), std::vector<std::string>{"helper_node"});
   EXPECT_TRUE(parent.known_peers().empty());
@@ -346,7 +359,8 @@ TEST(TransportPeers, KilledPeerIsReportedLostWithinLease) {
   }
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator("/dev/shm", ec)) {
-    if (e.path().filename().string().rfind("fast_datasharing_" + prefix, 0) == 0) std::filesystem::remove(e.path(), ec);
+    if (e.path().filename().string().rfind("fast_datasharing_" + prefix, 0) == 0)
+      std::filesystem::remove(e.path(), ec);
   }
   // The reader unmatches the dead writer too.
   for (int i = 0; i < 100 && reader.matched_count() > 0; ++i) std::this_thread::sleep_for(20ms);

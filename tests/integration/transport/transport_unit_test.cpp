@@ -1,12 +1,11 @@
 // fahv::transport without DDS traffic: QoS values, rosbag2 QoS YAML, conversions, topics.
+#include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <csignal>
 #include <cstddef>
 #include <vector>
-
-#include <fastdds/rtps/common/SerializedPayload.h>
 
 #include "fahv/transport/batch_codec.hpp"
 #include "fahv/transport/transport.hpp"
@@ -40,7 +39,8 @@ TEST(TransportTopics, BatchFeedsAreHiddenAndCarryTheirPerStepTopic) {
     EXPECT_EQ(b.qos, QosProfile::batch);
     EXPECT_EQ(find_topic(b.ros_name)->dds_name, b.dds_name);
   }
-  EXPECT_EQ(fahv_msgs::msg::PlantStateBatchPubSubType().getName(), topic::plant_state_batch.dds_type);
+  EXPECT_EQ(fahv_msgs::msg::PlantStateBatchPubSubType().getName(),
+            topic::plant_state_batch.dds_type);
   EXPECT_EQ(fahv_msgs::msg::ReferenceBatchPubSubType().getName(), topic::reference_batch.dds_type);
   EXPECT_EQ(fahv_msgs::msg::ControlBatchPubSubType().getName(), topic::control_batch.dds_type);
 }
@@ -79,7 +79,8 @@ TEST(TransportBatches, MalformedBatchesAreClearErrors) {
     split_batch(topic::control_batch.dds_type, std::vector<std::byte>(3));
     FAIL() << "a 3-byte ControlBatch was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("fahv_msgs::msg::dds_::ControlBatch_"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fahv_msgs::msg::dds_::ControlBatch_"), std::string::npos)
+        << e.what();
   }
   fahv_msgs::msg::ControlBatch batch;
   batch.count(65);
@@ -91,7 +92,8 @@ TEST(TransportBatches, MalformedBatchesAreClearErrors) {
     split_batch(topic::control_batch.dds_type, std::vector<std::byte>(b, b + payload.length));
     FAIL() << "count 65 was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("count 65; expected at most 64"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("count 65; expected at most 64"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -100,7 +102,8 @@ TEST(TransportTopics, RegisteredTypeNamesMatchTopics) {
   EXPECT_EQ(fahv_msgs::msg::ReferencePubSubType().getName(), topic::reference.dds_type);
   EXPECT_EQ(fahv_msgs::msg::ControlPubSubType().getName(), topic::control.dds_type);
   EXPECT_EQ(rosgraph_msgs::msg::ClockPubSubType().getName(), topic::clock.dds_type);
-  EXPECT_EQ(std::string(builtin_interfaces::msg::TimePubSubType().getName()), "builtin_interfaces::msg::dds_::Time_");
+  EXPECT_EQ(std::string(builtin_interfaces::msg::TimePubSubType().getName()),
+            "builtin_interfaces::msg::dds_::Time_");
 }
 
 TEST(TransportTypes, AreBoundedSoDataSharingApplies) {
@@ -109,15 +112,18 @@ TEST(TransportTypes, AreBoundedSoDataSharingApplies) {
   EXPECT_TRUE(fahv_msgs::msg::ControlPubSubType().is_bounded());
   EXPECT_TRUE(rosgraph_msgs::msg::ClockPubSubType().is_bounded());
   // Fixed CDR sizes: a sample's size is its type's (the 4-byte encapsulation aside).
-  EXPECT_EQ(fahv_msgs::msg::PlantState::getCdrSerializedSize(fahv_msgs::msg::PlantState()), 8u + 8 + 8 + 72 + 16 + 16 + 1);
-  EXPECT_EQ(fahv_msgs::msg::Control::getCdrSerializedSize(fahv_msgs::msg::Control()), 8u + 8 + 8 + 16 + 16 + 8 + 16);
+  EXPECT_EQ(fahv_msgs::msg::PlantState::getCdrSerializedSize(fahv_msgs::msg::PlantState()),
+            8u + 8 + 8 + 72 + 16 + 16 + 1);
+  EXPECT_EQ(fahv_msgs::msg::Control::getCdrSerializedSize(fahv_msgs::msg::Control()),
+            8u + 8 + 8 + 16 + 16 + 8 + 16);
   EXPECT_GE(fahv_msgs::msg::PlantStatePubSubType().m_typeSize, 4u + 129u);
 }
 
 TEST(TransportQos, LockstepIsReliableVolatileKeepAllBounded) {
   const auto w = writer_qos(QosProfile::lockstep);
   const auto r = reader_qos(QosProfile::lockstep);
-  for (const auto* rel : {&w.reliability(), &r.reliability()}) EXPECT_EQ(rel->kind, fdds::RELIABLE_RELIABILITY_QOS);
+  for (const auto* rel : {&w.reliability(), &r.reliability()})
+    EXPECT_EQ(rel->kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(w.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
   EXPECT_EQ(r.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
   EXPECT_EQ(w.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
@@ -141,8 +147,10 @@ TEST(TransportQos, ReferenceIsLockstepButAsynchronous) {
   EXPECT_EQ(w.reliability().kind, lockstep.reliability().kind);
   EXPECT_EQ(w.history().kind, lockstep.history().kind);
   EXPECT_EQ(w.resource_limits().max_samples, lockstep.resource_limits().max_samples);
-  EXPECT_EQ(offered_qos_profiles_yaml(QosProfile::lookahead), offered_qos_profiles_yaml(QosProfile::lockstep));
-  EXPECT_NE(describe_qos(QosProfile::lookahead).find("publish mode: asynchronous"), std::string::npos);
+  EXPECT_EQ(offered_qos_profiles_yaml(QosProfile::lookahead),
+            offered_qos_profiles_yaml(QosProfile::lockstep));
+  EXPECT_NE(describe_qos(QosProfile::lookahead).find("publish mode: asynchronous"),
+            std::string::npos);
 }
 
 TEST(TransportQos, ClockIsReliableSoTheReferenceCanPaceOnIt) {
@@ -163,10 +171,14 @@ TEST(TransportQos, BestEffortIsKeepLast1) {
 TEST(TransportQos, OfferedQosProfilesYamlIsRosbag2Style) {
   const std::string lockstep = offered_qos_profiles_yaml(QosProfile::lockstep);
   const std::string best_effort = offered_qos_profiles_yaml(QosProfile::best_effort);
-  EXPECT_EQ(lockstep.rfind("- history: 2\n  depth: 0\n  reliability: 1\n  durability: 2\n", 0), 0u) << lockstep;
-  EXPECT_EQ(best_effort.rfind("- history: 1\n  depth: 1\n  reliability: 2\n  durability: 2\n", 0), 0u) << best_effort;
-  for (const char* key : {"deadline:", "lifespan:", "liveliness: 1", "liveliness_lease_duration:",
-                          "avoid_ros_namespace_conventions: false", "sec: 9223372036", "nsec: 854775807"}) {
+  EXPECT_EQ(lockstep.rfind("- history: 2\n  depth: 0\n  reliability: 1\n  durability: 2\n", 0), 0u)
+      << lockstep;
+  EXPECT_EQ(best_effort.rfind("- history: 1\n  depth: 1\n  reliability: 2\n  durability: 2\n", 0),
+            0u)
+      << best_effort;
+  for (const char* key : {"deadline:", "lifespan:", "liveliness: 1",
+                          "liveliness_lease_duration:", "avoid_ros_namespace_conventions: false",
+                          "sec: 9223372036", "nsec: 854775807"}) {
     EXPECT_NE(lockstep.find(key), std::string::npos) << key;
   }
   EXPECT_NE(describe_qos(QosProfile::lockstep).find("reliability: reliable"), std::string::npos);

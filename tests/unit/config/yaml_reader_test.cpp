@@ -15,8 +15,10 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 TEST(YamlReader, ReadsTypedValuesAndNestedSections) {
-  const auto s = Section::from_string("a: 1.5\nb: {c: 3, d: true, e: hello}\nv: [1, 2, 3]\n"
-                                      "m: [[1, 2], [3, 4]]\n", "t.yaml");
+  const auto s = Section::from_string(
+      "a: 1.5\nb: {c: 3, d: true, e: hello}\nv: [1, 2, 3]\n"
+      "m: [[1, 2], [3, 4]]\n",
+      "t.yaml");
   EXPECT_EQ(s.number("a"), 1.5);
   const auto b = s.section("b");
   EXPECT_EQ(b.integer("c"), 3);
@@ -35,9 +37,13 @@ TEST(YamlReader, ErrorsNameFileKeyValueAndExpectation) {
   EXPECT_EQ(error_of([&] { s.positive("b"); }),
             "t.yaml: key 'b' = '-2': expected a positive finite number");
   EXPECT_NE(error_of([&] { s.number("c"); }).find("not finite"), std::string::npos);
-  EXPECT_EQ(error_of([&] { s.numbers("v"); }), "t.yaml: key 'v[1]' = 'q': expected a finite number");
-  EXPECT_EQ(error_of([&] { s.number("zz"); }), "t.yaml: missing key 'zz' (expected a finite number)");
-  EXPECT_EQ(error_of([&] { s.choice("k", {"yes", "no"}); }),
+  EXPECT_EQ(error_of([&] { s.numbers("v"); }),
+            "t.yaml: key 'v[1]' = 'q': expected a finite number");
+  EXPECT_EQ(error_of([&] { s.number("zz"); }),
+            "t.yaml: missing key 'zz' (expected a finite number)");
+  EXPECT_EQ(error_of([&] {
+              s.choice("k", {"yes", "no"});
+            }),
             "t.yaml: key 'k' = 'maybe': expected one of: yes, no");
   EXPECT_EQ(error_of([&] { s.numbers("v", 3); }),
             "t.yaml: key 'v' = '<sequence of 2>': expected a sequence of 3 finite numbers");

@@ -1,12 +1,10 @@
-#include "fahv/control/registry.hpp"
-
-#include <random>
-
-#include <Eigen/Dense>
-
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <random>
+
 #include "fahv/control/asmc/asmc_controller.hpp"
+#include "fahv/control/registry.hpp"
 
 namespace fahv::control {
 namespace {

@@ -1,10 +1,10 @@
 #include "fahv/loop/run_config.hpp"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 namespace fahv::loop {
 namespace {
@@ -61,38 +61,41 @@ TEST(RunConfig, OverridesApply) {
 }
 
 TEST(RunConfig, ClockPeriodMustBeAWholeNumberOfControlPeriods) {
-  EXPECT_NE(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.0015").find(
-                "key 'loop.clock_period_s' = '0.0015': expected a whole multiple (>= 1) of "
-                "loop.control_period_s = 0.001 s"),
+  EXPECT_NE(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.0015")
+                .find("key 'loop.clock_period_s' = '0.0015': expected a whole multiple (>= 1) of "
+                      "loop.control_period_s = 0.001 s"),
             std::string::npos);
-  EXPECT_NE(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.0005").find("key 'loop.clock_period_s'"),
+  EXPECT_NE(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.0005")
+                .find("key 'loop.clock_period_s'"),
             std::string::npos);
   EXPECT_EQ(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.001"), "");
-  EXPECT_NE(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.5 ").find(
-                "key 'loop.clock_period_s' = '0.5': expected at most a tenth of loop.peer_timeout_s = 1.5 s"),
+  EXPECT_NE(error_with("clock_period_s: 0.05 ", "clock_period_s: 0.5 ")
+                .find("key 'loop.clock_period_s' = '0.5': expected at most a tenth of "
+                      "loop.peer_timeout_s = 1.5 s"),
             std::string::npos);
 }
 
 TEST(RunConfig, ErrorsNameFileKeyAndValue) {
-  EXPECT_NE(error_with("control_period_s: 0.001", "control_period_s: 0").find(
-                "key 'loop.control_period_s' = '0': expected a positive finite number"),
+  EXPECT_NE(error_with("control_period_s: 0.001", "control_period_s: 0")
+                .find("key 'loop.control_period_s' = '0': expected a positive finite number"),
             std::string::npos);
-  EXPECT_NE(error_with("name: asmc", "name: pid").find(
-                "key 'controller.name' = 'pid': expected a registered controller: asmc, baseline"),
+  EXPECT_NE(
+      error_with("name: asmc", "name: pid")
+          .find("key 'controller.name' = 'pid': expected a registered controller: asmc, baseline"),
+      std::string::npos);
+  EXPECT_NE(error_with("case: case1", "case: case3")
+                .find("key 'reference.case' = 'case3': expected one of: case1, case2"),
             std::string::npos);
-  EXPECT_NE(error_with("case: case1", "case: case3").find(
-                "key 'reference.case' = 'case3': expected one of: case1, case2"),
+  EXPECT_NE(error_with("    CL_alpha: 1.0", "    CL_alpah: 1.0")
+                .find("unknown key 'plant.uncertainty.CL_alpah'"),
             std::string::npos);
-  EXPECT_NE(error_with("    CL_alpha: 1.0", "    CL_alpah: 1.0").find(
-                "unknown key 'plant.uncertainty.CL_alpah'"),
-            std::string::npos);
-  EXPECT_NE(error_with("      eta2_dot: 1.0e-9", "      eta2_dot: -1").find(
-                "key 'plant.cvode.atol.eta2_dot' = '-1'"),
+  EXPECT_NE(error_with("      eta2_dot: 1.0e-9", "      eta2_dot: -1")
+                .find("key 'plant.cvode.atol.eta2_dot' = '-1'"),
             std::string::npos);
   EXPECT_NE(error_with("  horizon_s: 300.0", "").find("missing key 'loop.horizon_s'"),
             std::string::npos);
-  EXPECT_NE(error_with("schema: fahvsim.sim/1", "schema: fahvsim.sim/2").find(
-                "key 'schema' = 'fahvsim.sim/2': expected fahvsim.sim/1"),
+  EXPECT_NE(error_with("schema: fahvsim.sim/1", "schema: fahvsim.sim/2")
+                .find("key 'schema' = 'fahvsim.sim/2': expected fahvsim.sim/1"),
             std::string::npos);
 }
 

@@ -1,6 +1,6 @@
-#include "fahv/loop/run_summary.hpp"
-
 #include <gtest/gtest.h>
+
+#include "fahv/loop/run_summary.hpp"
 
 namespace fahv::loop {
 namespace {
@@ -41,7 +41,8 @@ TEST(RunSummary, TracksMaximaFinalsAndRanges) {
   const std::string json = s.to_json();
   EXPECT_NE(json.find("\"max_abs_e_V_ft_s\": 7"), std::string::npos) << json;
   EXPECT_NE(json.find("\"controller\": \"asmc\""), std::string::npos) << json;
-  EXPECT_NE(s.to_text().find("max |h - h_ref|        50.0000 ft"), std::string::npos) << s.to_text();
+  EXPECT_NE(s.to_text().find("max |h - h_ref|        50.0000 ft"), std::string::npos)
+      << s.to_text();
 }
 
 }  // namespace

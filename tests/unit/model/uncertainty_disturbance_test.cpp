@@ -1,6 +1,6 @@
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "fahv/model/disturbance.hpp"
 #include "fahv/model/uncertainty.hpp"
@@ -9,7 +9,9 @@
 namespace fahv::model {
 namespace {
 
-VehicleParams nominal() { return load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml"); }
+VehicleParams nominal() {
+  return load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml");
+}
 
 TEST(Uncertainty, MultipliersScaleExactlyTheListedCoefficients) {
   const auto s = config::Section::from_string("CL_alpha: 1.1\nS: 0.95\nc_e: 0.9\n", "unc.yaml");
@@ -71,8 +73,9 @@ TEST(Disturbance, WrongUnitForStateIsNamed) {
         "dist.yaml"));
     FAIL();
   } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'alpha.unit' = 'ft/s': expected one of: rad/s, deg/s"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("key 'alpha.unit' = 'ft/s': expected one of: rad/s, deg/s"),
+        std::string::npos)
         << e.what();
   }
 }

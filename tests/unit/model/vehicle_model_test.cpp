@@ -1,13 +1,15 @@
 #include "fahv/model/vehicle_model.hpp"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 namespace fahv::model {
 namespace {
 
-VehicleParams nominal() { return load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml"); }
+VehicleParams nominal() {
+  return load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml");
+}
 
 // The paper's Table 1 point (Hu et al. 2012), elastic coordinates at their static deflection.
 std::pair<State, Input> table1_point(const VehicleParams& p) {
@@ -45,7 +47,7 @@ TEST(VehicleModel, Table1PointIsNotAnEquilibriumAsMethodStates) {
   const State xd = state_derivative(p, x, u);
   EXPECT_NEAR(xd(kV), 0.348, 0.002);
   EXPECT_NEAR(xd(kQ), 0.0193, 0.0002);
-  EXPECT_NEAR(xd(kH), 0.0, 1e-9);  // level flight: gamma = 0
+  EXPECT_NEAR(xd(kH), 0.0, 1e-9);        // level flight: gamma = 0
   EXPECT_NEAR(xd(kEta1Dot), 0.0, 1e-9);  // static deflection
   EXPECT_NEAR(xd(kEta2Dot), 0.0, 1e-9);
 }
@@ -59,17 +61,17 @@ TEST(VehicleModel, JacobianMatchesThePaperPrintedEntries) {
   const VehicleParams p = nominal();
   const auto [x, u] = table1_point(p);
   const Linearization lin = linearize(p, x, u);
-  const Entry a_entries[] = {
-      {1, 3, -7702.08}, {1, 4, 7702.08},  {2, 1, 2.433e-4},  {2, 2, -1.349e-3}, {2, 3, 20.95},
-      {2, 4, -31.92},   {3, 1, 1.769e-7}, {3, 2, -1.027e-6}, {3, 3, -0.06961},  {3, 5, 1.0},
-      {5, 1, 3.964e-7}, {5, 2, -2.199e-6}, {5, 3, 2.946},    {7, 3, 4648.0},    {7, 6, -272.25},
-      {7, 7, -0.66},    {9, 3, 2598.0},   {9, 8, -400.0},    {9, 9, -0.8}};
+  const Entry a_entries[] = {{1, 3, -7702.08}, {1, 4, 7702.08}, {2, 1, 2.433e-4}, {2, 2, -1.349e-3},
+                             {2, 3, 20.95},    {2, 4, -31.92},  {3, 1, 1.769e-7}, {3, 2, -1.027e-6},
+                             {3, 3, -0.06961}, {3, 5, 1.0},     {5, 1, 3.964e-7}, {5, 2, -2.199e-6},
+                             {5, 3, 2.946},    {7, 3, 4648.0},  {7, 6, -272.25},  {7, 7, -0.66},
+                             {9, 3, 2598.0},   {9, 8, -400.0},  {9, 9, -0.8}};
   for (const auto& e : a_entries) {
     expect_rel(lin.A(e.row - 1, e.col - 1), e.value, 0.015,
                "A(" + std::to_string(e.row) + "," + std::to_string(e.col) + ")");
   }
-  const Entry b_entries[] = {{2, 1, 24.42},    {2, 2, -37.2},  {3, 1, -8.384e-5}, {3, 2, -0.01122},
-                             {5, 1, 0.1226},   {5, 2, -1.491}, {9, 2, -1247.0}};
+  const Entry b_entries[] = {{2, 1, 24.42},  {2, 2, -37.2},  {3, 1, -8.384e-5}, {3, 2, -0.01122},
+                             {5, 1, 0.1226}, {5, 2, -1.491}, {9, 2, -1247.0}};
   for (const auto& e : b_entries) {
     expect_rel(lin.B(e.row - 1, e.col - 1), e.value, 0.015,
                "B(" + std::to_string(e.row) + "," + std::to_string(e.col) + ")");
@@ -147,12 +149,12 @@ TEST(VehicleModel, CoupledSolutionSatisfiesTheOriginalEquations) {
   const double k1 = 1.0 + p.psi1 * p.psi1 / p.Iyy, k2 = 1.0 + p.psi2 * p.psi2 / p.Iyy;
   // Eq. 1, rows 5-7, each residual scaled by the size of its terms.
   const double res_q = p.Iyy * Qd - (f.moment + p.psi1 * e1 + p.psi2 * e2);
-  const double res_1 = k1 * e1 - (-2 * p.zeta1 * p.omega1 * x(kEta1Dot) -
-                                  p.omega1 * p.omega1 * x(kEta1) + f.N1 - p.psi1 * f.moment / p.Iyy -
-                                  p.psi1 * p.psi2 * e2 / p.Iyy);
-  const double res_2 = k2 * e2 - (-2 * p.zeta2 * p.omega2 * x(kEta2Dot) -
-                                  p.omega2 * p.omega2 * x(kEta2) + f.N2 - p.psi2 * f.moment / p.Iyy -
-                                  p.psi2 * p.psi1 * e1 / p.Iyy);
+  const double res_1 =
+      k1 * e1 - (-2 * p.zeta1 * p.omega1 * x(kEta1Dot) - p.omega1 * p.omega1 * x(kEta1) + f.N1 -
+                 p.psi1 * f.moment / p.Iyy - p.psi1 * p.psi2 * e2 / p.Iyy);
+  const double res_2 =
+      k2 * e2 - (-2 * p.zeta2 * p.omega2 * x(kEta2Dot) - p.omega2 * p.omega2 * x(kEta2) + f.N2 -
+                 p.psi2 * f.moment / p.Iyy - p.psi2 * p.psi1 * e1 / p.Iyy);
   EXPECT_LT(std::abs(res_q) / std::abs(f.moment), 1e-10);
   EXPECT_LT(std::abs(res_1) / (p.omega1 * p.omega1 * std::abs(x(kEta1))), 1e-10);
   EXPECT_LT(std::abs(res_2) / (p.omega2 * p.omega2 * std::abs(x(kEta2))), 1e-10);

@@ -1,11 +1,11 @@
 #include "fahv/model/vehicle_params.hpp"
 
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <fstream>
 #include <functional>
-
-#include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 namespace fahv::model {
 namespace {
@@ -52,7 +52,8 @@ TEST(VehicleParams, ShippedFileLoadsWithMethodValues) {
 }
 
 TEST(VehicleParams, MissingKeyIsNamed) {
-  const auto msg = load_error([](YAML::Node& r) { r["aerodynamics"].remove("CL_alpha"); }, "missing");
+  const auto msg =
+      load_error([](YAML::Node& r) { r["aerodynamics"].remove("CL_alpha"); }, "missing");
   expect_contains(msg, "missing key 'aerodynamics.CL_alpha'");
 }
 
@@ -62,7 +63,8 @@ TEST(VehicleParams, MissingSectionIsNamed) {
 }
 
 TEST(VehicleParams, UnknownKeyIsNamed) {
-  const auto msg = load_error([](YAML::Node& r) { r["aerodynamics"]["CL_alhpa"] = 4.6773; }, "unknown");
+  const auto msg =
+      load_error([](YAML::Node& r) { r["aerodynamics"]["CL_alhpa"] = 4.6773; }, "unknown");
   expect_contains(msg, "unknown key 'aerodynamics.CL_alhpa'");
 }
 
@@ -80,7 +82,8 @@ TEST(VehicleParams, NonFiniteValueIsNamed) {
 }
 
 TEST(VehicleParams, NonNumberIsNamed) {
-  const auto msg = load_error([](YAML::Node& r) { r["aerodynamics"]["CD_0"] = "abc"; }, "nonnumber");
+  const auto msg =
+      load_error([](YAML::Node& r) { r["aerodynamics"]["CD_0"] = "abc"; }, "nonnumber");
   expect_contains(msg, "key 'aerodynamics.CD_0' = 'abc': expected a finite number");
 }
 
@@ -94,9 +97,8 @@ class VehicleParamsPositive : public ::testing::TestWithParam<PositiveCase> {};
 TEST_P(VehicleParamsPositive, NonPositiveValueIsNamed) {
   const auto c = GetParam();
   for (const char* value : {"0", "-1.5"}) {
-    const auto msg = load_error(
-        [&](YAML::Node& r) { r[c.section][c.key] = value; },
-        std::string("pos_") + c.key);
+    const auto msg = load_error([&](YAML::Node& r) { r[c.section][c.key] = value; },
+                                std::string("pos_") + c.key);
     expect_contains(msg, std::string("key '") + c.section + "." + c.key + "' = '" + value +
                              "': expected a positive finite number");
   }
@@ -112,8 +114,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(VehicleParams, NegativeDampingRatioIsNamed) {
   for (const char* key : {"zeta1", "zeta2"}) {
-    const auto msg = load_error([&](YAML::Node& r) { r["elastic"][key] = -0.01; },
-                                std::string("zeta_") + key);
+    const auto msg =
+        load_error([&](YAML::Node& r) { r["elastic"][key] = -0.01; }, std::string("zeta_") + key);
     expect_contains(msg, std::string("key 'elastic.") + key + "' = '-0.01'");
     expect_contains(msg, "non-negative");
   }

@@ -37,27 +37,27 @@ std::vector<std::byte> hex(const std::string& h) {
 }
 
 const std::string kBytes =
-    "00 01 00 00 "                      // encapsulation: CDR little-endian
-    "FD 00 34 12 00 00 00 00 "          // a=-3, pad, b=0x1234, pad to 8
-    "00 00 00 00 00 00 F8 3F "          // c=1.5 at 8
-    "04 00 00 00 61 62 63 00 "          // name "abc" (length 4 incl. NUL) at 16
-    "00 00 20 40 00 00 80 BF "          // f = {2.5f, -1.0f} at 24
-    "02 00 00 00 07 00 00 00 00 28 6B EE "  // seq = {7, 4000000000} at 32
-    "03 00 00 00 FF FF 02 00 2C 01 "    // bseq = {-1, 2, 300} at 44
-    "09 00 "                            // sub.k = 9 at 54, pad
-    "9A 99 99 99 99 99 B9 3F "          // sub.v = 0.1 at 56
-    "6F 6B 00 00 "                      // tag "ok" at 64
-    "01 00 00 00 00 00 00 00 00 00 00 40 "  // subs[0] = {1, 2.0} at 68/72
+    "00 01 00 00 "                                      // encapsulation: CDR little-endian
+    "FD 00 34 12 00 00 00 00 "                          // a=-3, pad, b=0x1234, pad to 8
+    "00 00 00 00 00 00 F8 3F "                          // c=1.5 at 8
+    "04 00 00 00 61 62 63 00 "                          // name "abc" (length 4 incl. NUL) at 16
+    "00 00 20 40 00 00 80 BF "                          // f = {2.5f, -1.0f} at 24
+    "02 00 00 00 07 00 00 00 00 28 6B EE "              // seq = {7, 4000000000} at 32
+    "03 00 00 00 FF FF 02 00 2C 01 "                    // bseq = {-1, 2, 300} at 44
+    "09 00 "                                            // sub.k = 9 at 54, pad
+    "9A 99 99 99 99 99 B9 3F "                          // sub.v = 0.1 at 56
+    "6F 6B 00 00 "                                      // tag "ok" at 64
+    "01 00 00 00 00 00 00 00 00 00 00 40 "              // subs[0] = {1, 2.0} at 68/72
     "02 00 00 00 00 00 00 00 00 00 00 00 00 00 E0 BF "  // subs[1] = {2, -0.5} at 80/88
-    "01";                               // flag = true at 96
+    "01";                                               // flag = true at 96
 
 TEST(CdrFlattener, ColumnsFollowTheCommentConvention) {
   const CdrFlattener f(parse_ros2msg_schema("p/msg/Root", kSchema));
   std::vector<std::string> headers;
   for (const auto& c : f.columns()) headers.push_back(c.header());
-  const std::vector<std::string> want = {"a [m]",  "b",        "c [s]",    "name",     "f.u [V]",  "f.w [A]",
-                                         "seq",    "bseq",     "sub.k",    "sub.v",    "tag [-]",  "subs.0.k",
-                                         "subs.0.v", "subs.1.k", "subs.1.v", "flag"};
+  const std::vector<std::string> want = {
+      "a [m]", "b",     "c [s]",   "name",     "f.u [V]",  "f.w [A]",  "seq",      "bseq",
+      "sub.k", "sub.v", "tag [-]", "subs.0.k", "subs.0.v", "subs.1.k", "subs.1.v", "flag"};
   EXPECT_EQ(headers, want);
 }
 
@@ -111,7 +111,8 @@ TEST(FormatValue, FullPrecisionShortestText) {
   EXPECT_EQ(format_value(2.5F), "2.5");
   EXPECT_EQ(format_value(std::numeric_limits<std::uint64_t>::max()), "18446744073709551615");
   EXPECT_EQ(format_value(std::int64_t{-42}), "-42");
-  for (double x : {7702.08 + 0.123456789, -1e-300, 85000.1}) EXPECT_EQ(std::stod(format_value(x)), x);
+  for (double x : {7702.08 + 0.123456789, -1e-300, 85000.1})
+    EXPECT_EQ(std::stod(format_value(x)), x);
 }
 
 }  // namespace

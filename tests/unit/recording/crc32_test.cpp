@@ -35,7 +35,8 @@ TEST(Crc32, IncrementalEqualsOneShotAndMatchesBitwiseReference) {
     c = crc32_update(c, s.data() + cut, s.size() - cut);
     EXPECT_EQ(c, whole) << cut;
   }
-  for (std::size_t n = 0; n < 40; ++n) EXPECT_EQ(crc32(s.substr(3, n)), slow_crc(s.substr(3, n))) << n;
+  for (std::size_t n = 0; n < 40; ++n)
+    EXPECT_EQ(crc32(s.substr(3, n)), slow_crc(s.substr(3, n))) << n;
 }
 
 }  // namespace

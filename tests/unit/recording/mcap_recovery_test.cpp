@@ -19,7 +19,8 @@ std::string read_all(const std::filesystem::path& p) {
 }
 
 void write_bytes(const std::filesystem::path& p, const std::string& s) {
-  std::ofstream(p, std::ios::binary | std::ios::trunc).write(s.data(), static_cast<std::streamsize>(s.size()));
+  std::ofstream(p, std::ios::binary | std::ios::trunc)
+      .write(s.data(), static_cast<std::streamsize>(s.size()));
 }
 
 std::vector<std::uint32_t> sequences(const McapReader& r) {
@@ -70,8 +71,13 @@ TEST_P(Recovery, TruncatedFileYieldsAPrefixOfCompleteChunks) {
   std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCompressions, Recovery, ::testing::Values(Compression::zstd, Compression::lz4, Compression::none),
-                         [](const auto& info) { return std::string(info.param == Compression::none ? "none" : compression_name(info.param)); });
+INSTANTIATE_TEST_SUITE_P(AllCompressions, Recovery,
+                         ::testing::Values(Compression::zstd, Compression::lz4, Compression::none),
+                         [](const auto& info) {
+                           return std::string(info.param == Compression::none
+                                                  ? "none"
+                                                  : compression_name(info.param));
+                         });
 
 TEST(Recovery, CorruptChunkStopsTheScanBeforeIt) {
   const auto dir = testing::unit_dir("corrupt");
@@ -90,7 +96,8 @@ TEST(Recovery, CorruptChunkStopsTheScanBeforeIt) {
   ASSERT_GT(chunks, 4U);
   std::string bytes = read_all(file);
   bytes.resize(bytes.size() * 2 / 3);  // drop the footer
-  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x5A);  // corrupt a middle chunk
+  bytes[bytes.size() / 2] =
+      static_cast<char>(bytes[bytes.size() / 2] ^ 0x5A);  // corrupt a middle chunk
   write_bytes(file, bytes);
   const McapReader r(file);
   EXPECT_EQ(r.summary().source, SummarySource::recovery);

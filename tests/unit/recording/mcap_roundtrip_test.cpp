@@ -21,18 +21,22 @@ struct Written {
   std::vector<std::byte> data;
 };
 
-std::vector<Written> write_file(const std::filesystem::path& file, McapWriterOptions opt, std::size_t n) {
+std::vector<Written> write_file(const std::filesystem::path& file, McapWriterOptions opt,
+                                std::size_t n) {
   std::vector<Written> out;
   McapWriter w(file, opt);
   const auto s1 = w.add_schema("fahv_msgs/msg/PlantState", "ros2msg", "uint64 step\n");
-  const auto s2 = w.add_schema("rosgraph_msgs/msg/Clock", "ros2msg", "builtin_interfaces/Time clock\n");
-  const auto c1 = w.add_channel(s1, "/fahv/plant/state", "cdr", {{"offered_qos_profiles", "- history: 3\n"}});
+  const auto s2 =
+      w.add_schema("rosgraph_msgs/msg/Clock", "ros2msg", "builtin_interfaces/Time clock\n");
+  const auto c1 =
+      w.add_channel(s1, "/fahv/plant/state", "cdr", {{"offered_qos_profiles", "- history: 3\n"}});
   const auto c2 = w.add_channel(s2, "/clock", "cdr");
   EXPECT_EQ(s1, 1);
   EXPECT_EQ(c2, 2);
   for (std::size_t i = 0; i < n; ++i) {
     const auto ch = (i % 3 == 0) ? c2 : c1;
-    Written m{ch, static_cast<std::uint32_t>(i), 1'000'000'000ULL + i * 10'000'000ULL, payload(133 + (i % 5), static_cast<unsigned>(i))};
+    Written m{ch, static_cast<std::uint32_t>(i), 1'000'000'000ULL + i * 10'000'000ULL,
+              payload(133 + (i % 5), static_cast<unsigned>(i))};
     w.write(m.channel, m.seq, m.t, m.t + 1, m.data);
     out.push_back(std::move(m));
   }
@@ -90,8 +94,13 @@ TEST_P(RoundTrip, ReaderReturnsExactlyWhatWasWritten) {
   std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCompressions, RoundTrip, ::testing::Values(Compression::zstd, Compression::lz4, Compression::none),
-                         [](const auto& info) { return std::string(info.param == Compression::none ? "none" : compression_name(info.param)); });
+INSTANTIATE_TEST_SUITE_P(AllCompressions, RoundTrip,
+                         ::testing::Values(Compression::zstd, Compression::lz4, Compression::none),
+                         [](const auto& info) {
+                           return std::string(info.param == Compression::none
+                                                  ? "none"
+                                                  : compression_name(info.param));
+                         });
 
 TEST(McapWriter, FileStartsAndEndsWithMagicAndEmptyFileIsValid) {
   const auto dir = unit_dir("magic");
@@ -115,7 +124,8 @@ TEST(McapWriter, ChunkDurationAndExplicitFlushStartNewChunks) {
   {
     McapWriter w(dir / "d.mcap", opt);
     const auto c = w.add_channel(0, "/x", "cdr");
-    for (std::uint64_t i = 0; i < 100; ++i) w.write(c, 0, i * 10'000'000ULL, 0, payload(8, 1));  // 1 s
+    for (std::uint64_t i = 0; i < 100; ++i)
+      w.write(c, 0, i * 10'000'000ULL, 0, payload(8, 1));  // 1 s
     w.flush_chunk();
     w.flush_chunk();  // nothing open: no empty chunk
     EXPECT_EQ(w.statistics().chunk_count, 10U);
@@ -150,9 +160,9 @@ TEST(McapWriter, ErrorsNameThePathAndNeverClobber) {
 
   McapWriter w(dir / "ok.mcap");
   EXPECT_THROW(w.write(7, 0, 0, 0, payload(4, 0)), McapError);  // unknown channel
-  EXPECT_THROW(w.add_channel(3, "/x", "cdr"), McapError);        // unknown schema
+  EXPECT_THROW(w.add_channel(3, "/x", "cdr"), McapError);       // unknown schema
   w.close();
-  EXPECT_THROW(w.add_schema("a", "b", "c"), McapError);          // closed
+  EXPECT_THROW(w.add_schema("a", "b", "c"), McapError);  // closed
   std::filesystem::remove_all(dir);
 }
 

@@ -1,10 +1,11 @@
 // ros2msg schema text built from the repository's idl/ folder.
+#include "fahv/recording/msg_schema.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "fahv/recording/msg_definition.hpp"
-#include "fahv/recording/msg_schema.hpp"
 
 namespace fahv::recording {
 namespace {
@@ -36,8 +37,9 @@ TEST(MsgSchema, PlantStateHasItsTextThenTimeAfterASeparator) {
 }
 
 TEST(MsgSchema, EveryIdlTypeBuildsAndParses) {
-  for (const char* t : {"fahv_msgs/msg/PlantState", "fahv_msgs/msg/Reference", "fahv_msgs/msg/Control",
-                        "rosgraph_msgs/msg/Clock", "builtin_interfaces/msg/Time"}) {
+  for (const char* t :
+       {"fahv_msgs/msg/PlantState", "fahv_msgs/msg/Reference", "fahv_msgs/msg/Control",
+        "rosgraph_msgs/msg/Clock", "builtin_interfaces/msg/Time"}) {
     const auto text = build_ros2msg_schema(default_idl_dir(), t);
     EXPECT_NO_THROW(parse_ros2msg_schema(t, text)) << t;
   }

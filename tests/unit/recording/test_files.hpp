@@ -8,7 +8,8 @@ namespace fahv::recording::testing {
 
 inline std::filesystem::path unit_dir(const std::string& name) {
   std::random_device rd;
-  const auto d = std::filesystem::temp_directory_path() / ("fahv_rec_unit_" + name + "_" + std::to_string(rd() % 1000000));
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("fahv_rec_unit_" + name + "_" + std::to_string(rd() % 1000000));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;

@@ -1,15 +1,17 @@
 #include "fahv/reference/reference_generator.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace fahv::reference {
 namespace {
 
 using namespace fahv::model;
 
-VehicleParams nominal() { return load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml"); }
+VehicleParams nominal() {
+  return load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml");
+}
 
 // A simple Hurwitz reference model: xm' = -xm + (V, h entries driven by r).
 ReferenceModel test_model() {

@@ -3,14 +3,13 @@
 #include "fahv/sim/eigen_dense_solver.hpp"
 
 #include <gtest/gtest.h>
-
-#include <cmath>
-#include <cstdlib>
-
-#include <Eigen/Dense>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdlib>
 
 namespace fahv::sim {
 namespace {

@@ -7,7 +7,9 @@ namespace {
 
 using namespace fahv::model;
 
-VehicleParams nominal() { return load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml"); }
+VehicleParams nominal() {
+  return load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml");
+}
 
 State table1_state(const VehicleParams& p, Input& u) {
   State x = State::Zero();
@@ -25,7 +27,9 @@ State table1_state(const VehicleParams& p, Input& u) {
 State rk4(const VehicleParams& p, const Disturbance& d, State x, const Input& u, double t0,
           double t1, int n) {
   const double h = (t1 - t0) / n;
-  auto f = [&](double t, const State& s) -> State { return state_derivative(p, s, u) + d.evaluate(t); };
+  auto f = [&](double t, const State& s) -> State {
+    return state_derivative(p, s, u) + d.evaluate(t);
+  };
   double t = t0;
   for (int i = 0; i < n; ++i) {
     const State k1 = f(t, x), k2 = f(t + h / 2, x + h / 2 * k1), k3 = f(t + h / 2, x + h / 2 * k2),

@@ -37,8 +37,10 @@ TEST(SynthesisDesignConfig, AbsoluteRIsAccepted) {
 
 TEST(SynthesisDesignConfig, MissingKeys) {
   expect_error([](YAML::Node& n) { n["trim"].remove("h_ft"); }, "trim.h_ft");
-  expect_error([](YAML::Node& n) { n["scaling"]["state"].remove("eta2_dot"); }, "scaling.state.eta2_dot");
-  expect_error([](YAML::Node& n) { n["lqr"]["input_weights"].remove("Phi"); }, "lqr.input_weights.Phi");
+  expect_error([](YAML::Node& n) { n["scaling"]["state"].remove("eta2_dot"); },
+               "scaling.state.eta2_dot");
+  expect_error([](YAML::Node& n) { n["lqr"]["input_weights"].remove("Phi"); },
+               "lqr.input_weights.Phi");
   expect_error([](YAML::Node& n) { n["lmi"].remove("r"); }, "lmi.r");
   expect_error([](YAML::Node& n) { n.remove("adaptive"); }, "adaptive");
   expect_error([](YAML::Node& n) { n["adaptive"].remove("delta"); }, "adaptive.delta");

@@ -1,8 +1,8 @@
+#include <gtest/gtest.h>
+
 #include <cstring>
 #include <fstream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "fahv/config/yaml_reader.hpp"
 #include "fahv/synthesis/file_hash.hpp"

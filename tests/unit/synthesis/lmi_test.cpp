@@ -1,8 +1,7 @@
-#include <fstream>
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <fstream>
 
 #include "synthesis_fixture.hpp"
 
@@ -29,7 +28,8 @@ TEST(SynthesisLmi, SolutionPassesVerification) {
   const Gains& g = r.gains;
   const model::StateMatrix Dinv = g.state_scale.cwiseInverse().asDiagonal();
   const model::StateMatrix P_bar = Dinv * g.P * Dinv;
-  const LmiCheck c = verify_lmi(Dinv * g.Am * g.state_scale.asDiagonal(), Dinv * g.B, P_bar, g.mu, g.r);
+  const LmiCheck c =
+      verify_lmi(Dinv * g.Am * g.state_scale.asDiagonal(), Dinv * g.B, P_bar, g.mu, g.r);
   EXPECT_TRUE(c.passed) << c.diagnostic;
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<model::StateMatrix>(g.P).eigenvalues().minCoeff(), 0.0);
   // S = B^T P^-1 and (S B)^-1.

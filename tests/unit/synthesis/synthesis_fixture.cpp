@@ -1,13 +1,17 @@
 #include "synthesis_fixture.hpp"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 namespace fahv::synthesis::test {
 
-std::filesystem::path vehicle_file() { return std::filesystem::path(FAHV_CONFIG_DIR) / "vehicle.yaml"; }
-std::filesystem::path design_file() { return std::filesystem::path(FAHV_CONFIG_DIR) / "design.yaml"; }
+std::filesystem::path vehicle_file() {
+  return std::filesystem::path(FAHV_CONFIG_DIR) / "vehicle.yaml";
+}
+std::filesystem::path design_file() {
+  return std::filesystem::path(FAHV_CONFIG_DIR) / "design.yaml";
+}
 
 SynthesisOptions nominal_options() {
   SynthesisOptions o;

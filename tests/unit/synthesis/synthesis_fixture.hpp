@@ -2,11 +2,11 @@
 // temporary folders and design files derived from config/design.yaml.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <functional>
 #include <string>
-
-#include <yaml-cpp/yaml.h>
 
 #include "fahv/synthesis/pipeline.hpp"
 

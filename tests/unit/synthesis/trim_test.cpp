@@ -1,6 +1,6 @@
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "fahv/model/vehicle_model.hpp"
 #include "synthesis_fixture.hpp"
