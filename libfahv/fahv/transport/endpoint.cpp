@@ -53,6 +53,18 @@ namespace {
 std::string who(const ParticipantCore& p) {
   return p.name() + " (DDS domain " + std::to_string(p.domain_id()) + ")";
 }
+
+// A remote endpoint on `topic` that cannot match this one because of a QoS policy.
+void warn_incompatible_qos(const ParticipantCore& p, const std::string& topic, bool local_is_reader,
+                           unsigned policy_id) {
+  std::fprintf(stderr,
+               local_is_reader
+                   ? "fahv::transport: %s: a writer of %s offers a QoS incompatible with this "
+                     "reader's (policy id %u).\n"
+                   : "fahv::transport: %s: a reader of %s requested a QoS incompatible with this "
+                     "writer's (policy id %u).\n",
+               who(p).c_str(), topic.c_str(), policy_id);
+}
 }  // namespace
 
 // ---- writer -----------------------------------------------------------------
@@ -69,11 +81,7 @@ class WriterCore::Listener : public dds::DataWriterListener {
   }
   void on_offered_incompatible_qos(dds::DataWriter*,
                                    const dds::OfferedIncompatibleQosStatus& status) override {
-    std::fprintf(stderr,
-                 "fahv::transport: %s: a reader of %s requested a QoS incompatible with this "
-                 "writer's (policy id %u).\n",
-                 who(participant_).c_str(), topic_.c_str(),
-                 static_cast<unsigned>(status.last_policy_id));
+    warn_incompatible_qos(participant_, topic_, false, status.last_policy_id);
   }
 
  private:
@@ -145,11 +153,7 @@ class ReaderCore::Listener : public dds::DataReaderListener {
   }
   void on_requested_incompatible_qos(dds::DataReader*,
                                      const dds::RequestedIncompatibleQosStatus& status) override {
-    std::fprintf(stderr,
-                 "fahv::transport: %s: a writer of %s offers a QoS incompatible with this reader's "
-                 "(policy id %u).\n",
-                 who(participant_).c_str(), topic_.c_str(),
-                 static_cast<unsigned>(status.last_policy_id));
+    warn_incompatible_qos(participant_, topic_, true, status.last_policy_id);
   }
   void on_sample_lost(dds::DataReader*, const dds::SampleLostStatus& status) override {
     std::fprintf(stderr, "fahv::transport: %s lost %d sample(s) on %s (total %d).\n",

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "compression_params.hpp"
 #include "fahv/recording/mcap_reader.hpp"
 #include "mini_json.hpp"
 #include "npm_check.hpp"
@@ -89,13 +90,8 @@ TEST_P(NpmReader, DecodesEveryValueTheCppWriterWrote) {
   std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCompressions, NpmReader,
-                         ::testing::Values(Compression::zstd, Compression::lz4, Compression::none),
-                         [](const auto& info) {
-                           return std::string(info.param == Compression::none
-                                                  ? "none"
-                                                  : compression_name(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(AllCompressions, NpmReader, fahv::testing::kAllCompressions,
+                         fahv::testing::compression_param_name);
 
 TEST(NpmReader, QosMetadataAndSchemaTextReachTheReader) {
   require_npm_reader();

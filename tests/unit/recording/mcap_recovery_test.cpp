@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "compression_params.hpp"
 #include "fahv/recording/mcap_reader.hpp"
 #include "fahv/recording/mcap_writer.hpp"
 #include "test_files.hpp"
@@ -71,13 +72,8 @@ TEST_P(Recovery, TruncatedFileYieldsAPrefixOfCompleteChunks) {
   std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCompressions, Recovery,
-                         ::testing::Values(Compression::zstd, Compression::lz4, Compression::none),
-                         [](const auto& info) {
-                           return std::string(info.param == Compression::none
-                                                  ? "none"
-                                                  : compression_name(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(AllCompressions, Recovery, fahv::testing::kAllCompressions,
+                         fahv::testing::compression_param_name);
 
 TEST(Recovery, CorruptChunkStopsTheScanBeforeIt) {
   const auto dir = testing::unit_dir("corrupt");

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "compression_params.hpp"
 #include "fahv/recording/mcap_reader.hpp"
 #include "fahv/recording/mcap_writer.hpp"
 #include "test_files.hpp"
@@ -94,13 +95,8 @@ TEST_P(RoundTrip, ReaderReturnsExactlyWhatWasWritten) {
   std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCompressions, RoundTrip,
-                         ::testing::Values(Compression::zstd, Compression::lz4, Compression::none),
-                         [](const auto& info) {
-                           return std::string(info.param == Compression::none
-                                                  ? "none"
-                                                  : compression_name(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(AllCompressions, RoundTrip, fahv::testing::kAllCompressions,
+                         fahv::testing::compression_param_name);
 
 TEST(McapWriter, FileStartsAndEndsWithMagicAndEmptyFileIsValid) {
   const auto dir = unit_dir("magic");
