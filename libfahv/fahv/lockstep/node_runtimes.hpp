@@ -5,12 +5,12 @@
 //                    x_k+1
 //   reference_node   the reference is open loop, so it runs ahead: r_0 .. r_W at
 //                    start, then up to r_k+W on each /clock tick t_k (W = two
-//                    clock periods), in bursts; it never reads x and stays off
-//                    the plant-controller critical path
+//                    clock periods), each window as ReferenceBatch messages on
+//                    its batch feed (reference_window.hpp); it never reads x
+//                    and stays off the plant-controller critical path
 //   controller_node  on x_k and r_k (same step) publishes u_k for exactly step k
-// x_k and u_k travel on the lockstep lane (transport::Lane); the same samples,
-// and the references, go in batches to the recorder and ROS 2 tools
-// (observation_writer.hpp).
+// x_k and u_k travel on the lockstep lane (transport::Lane); the same samples
+// go in batches to the recorder and ROS 2 tools (observation_writer.hpp).
 // The plant's last sample has status "finished" (or "aborted"); every node then
 // ends. Each function returns normally at the end of the run and throws
 // LockstepError (with the exit code) otherwise.

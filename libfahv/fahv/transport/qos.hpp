@@ -19,12 +19,14 @@
 //   A reliable writer still matches ROS 2's best-effort /clock subscriptions.
 //   Synchronous publish mode: write() hands the sample to the transport in the
 //   calling thread, no extra thread wake-up per hop.
-// lookahead (reference)
-//   as lockstep, but asynchronous publish mode: the reference node publishes a
-//   window of samples ahead of the plant in bursts, and Fast DDS's sender
-//   thread packs a burst into few datagrams (one reader wake-up per burst).
-// batch (the recorder's feeds /fahv/_batch/...: 64 samples per message)
-//   as lookahead, with kBatchMaxSamples slots.
+// lookahead (the per-step topics as observers get them: reference, and the
+// observable copies of state and control)
+//   as lockstep, but asynchronous publish mode: a node publishes a burst of
+//   samples at once, and Fast DDS's sender thread packs it into few datagrams
+//   (one reader wake-up per burst).
+// batch (the feeds /fahv/_batch/...: up to 64 samples per message, read by the
+// recorder; the reference feed also by the plant and the controller)
+//   as lookahead, with kBatchMaxSamples slots and a 100 ms heartbeat.
 // best_effort (topics the recorder records from a best-effort writer)
 //   best effort, volatile, keep last 1.
 // all

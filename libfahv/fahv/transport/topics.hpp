@@ -11,8 +11,8 @@ namespace fahv::transport {
 // Which QoS profile a topic uses (see qos.hpp).
 enum class QosProfile {
   lockstep,     // state, control, clock: reliable, lossless, synchronous
-  lookahead,    // reference: as lockstep, asynchronous (bursts share datagrams)
-  batch,        // recorder feeds (64 samples per message): as lookahead, fewer slots
+  lookahead,    // per-step topics for observers: as lockstep, asynchronous (bursts share datagrams)
+  batch,        // batch feeds (up to 64 samples per message): as lookahead, fewer slots
   best_effort,  // other topics the recorder finds with a best-effort writer
 };
 
@@ -20,7 +20,7 @@ enum class QosProfile {
 // control go out twice: once to the lockstep peer on the private lockstep lane
 // (synchronous, one datagram per step, nothing else on it), and once on the
 // observable lane (the default partition, what the recorder and ROS 2 tools
-// see), in batches of one clock period, so observers cost the loop little.
+// see), in bursts of up to 64 samples, so observers cost the loop little.
 enum class Lane {
   observable,  // default partition
   lockstep,    // partition kLockstepPartition
