@@ -3,7 +3,7 @@
 // ping, an echo process (a copy of an executable started with
 // `--dds-roundtrip-echo <domain>`) answers with a Control-sized pong, over
 // fahv::transport with the lockstep QoS (reliable, KEEP_ALL, synchronous,
-// data-sharing auto). Topics rt/fahv_bench/ping and rt/fahv_bench/pong.
+// data-sharing off). Topics rt/fahv_bench/ping and rt/fahv_bench/pong.
 //
 // A program that calls measure_raw_roundtrip with the default echo executable
 // (itself) must start main() with:

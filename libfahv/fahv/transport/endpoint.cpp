@@ -213,10 +213,6 @@ std::string join(const std::vector<std::string>& v) {
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 // Who of `need` is not matched yet (empty when the need is met).
 std::vector<std::string> missing_peers(const PeerNeed& need) {
   const std::vector<std::string> matched = need.endpoint->matched_peers();
