@@ -1,13 +1,18 @@
 // controller_node: a registered controller (asmc, baseline, ...) on the
 // lockstep topics: x_k and r_k in, u_k for exactly step k out.
+// Exit codes: fahv/app/exit_codes.hpp (a controller error: 3, run failed).
+#include "controller_loop.hpp"
+#include "fahv/app/command_line.hpp"
 #include "fahv/lockstep/node_cli.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"fahvsim controller node: a registered control law over DDS, in lockstep"};
+  CLI::App app{"fahvsim controller node: a registered control law over DDS, in lockstep",
+               "controller_node"};
   fahv::lockstep::NodeArgs args;
   fahv::lockstep::add_node_options(app, args, FAHV_DEFAULT_SIM);
-  CLI11_PARSE(app, argc, argv);
+  if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;
   return fahv::lockstep::run_node_main("controller_node", [&] {
-    fahv::lockstep::run_controller_node(fahv::lockstep::load_node_common(args));
+    fahv::controller_node::run_controller_node(fahv::lockstep::load_node_common(args));
+    return 0;
   });
 }

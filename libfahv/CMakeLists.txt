@@ -23,7 +23,7 @@ function(fahv_add_module name)
   set_target_properties(fahv_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-foreach(module config model sim synthesis reference control loop transport recording lockstep)
+foreach(module config app model sim gains synthesis reference control run transport recording lockstep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fahv/${module}/CMakeLists.txt)
     add_subdirectory(fahv/${module})
   endif()

@@ -1,13 +1,18 @@
 // reference_node: command prefilter and reference model (Eq. 4) from the gains
-// file; publishes /fahv/reference ahead of the plant, paced by /clock ticks.
+// file; publishes the reference ahead of the plant, paced by /clock ticks.
+// Exit codes: fahv/app/exit_codes.hpp.
+#include "fahv/app/command_line.hpp"
 #include "fahv/lockstep/node_cli.hpp"
+#include "reference_loop.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"fahvsim reference node: prefilter and reference model over DDS, in lockstep"};
+  CLI::App app{"fahvsim reference node: prefilter and reference model over DDS, in lockstep",
+               "reference_node"};
   fahv::lockstep::NodeArgs args;
   fahv::lockstep::add_node_options(app, args, FAHV_DEFAULT_SIM);
-  CLI11_PARSE(app, argc, argv);
+  if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;
   return fahv::lockstep::run_node_main("reference_node", [&] {
-    fahv::lockstep::run_reference_node(fahv::lockstep::load_node_common(args));
+    fahv::reference_node::run_reference_node(fahv::lockstep::load_node_common(args));
+    return 0;
   });
 }

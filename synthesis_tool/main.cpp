@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   opt.gamma_deg = gamma_deg;
 
   if (!check_fresh.empty()) {
-    const syn::Freshness f = syn::check_fresh(check_fresh, opt);
+    const fahv::gains::Freshness f = syn::check_fresh(check_fresh, opt);
     if (!quiet) std::cout << f.reason << "\n";
     return f.fresh ? 0 : 1;
   }

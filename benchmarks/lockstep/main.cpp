@@ -15,7 +15,7 @@
 
 #include "dds_roundtrip.hpp"
 #include "distributed_flight.hpp"
-#include "fahv/loop/inprocess_runner.hpp"
+#include "fahv/run/inprocess_runner.hpp"
 #include "fahv/model/vehicle_params.hpp"
 
 int main(int argc, char** argv) {
@@ -39,10 +39,10 @@ int main(int argc, char** argv) {
         fahv::bench::node_binary("synthesis_tool") + " --quiet --out " + gains;
     if (std::system(synth.c_str()) != 0) throw std::runtime_error("synthesis failed: " + synth);
 
-    const auto rc = fahv::loop::load_run_config(
+    const auto rc = fahv::run::load_run_config(
         config, {.reference_case = {}, .controller = {}, .horizon_s = horizon});
     const auto nominal = fahv::model::load_vehicle_params(rc.vehicle_file);
-    const auto g = fahv::synthesis::read_gains(gains);
+    const auto g = fahv::gains::read_gains(gains);
     const int steps = static_cast<int>(rc.loop.num_steps());
 
     std::vector<double> raw, dist, inproc, ratio;
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       dist.push_back(fahv::bench::fly(
           {.dir = dir, .gains = gains, .config = config, .domain = domain, .horizon_s = horizon},
           i));
-      inproc.push_back(fahv::loop::run_inprocess(rc, nominal, g).steps_per_second);
+      inproc.push_back(fahv::run::run_inprocess(rc, nominal, g).steps_per_second);
       ratio.push_back(dist.back() / raw.back());
       std::printf(
           "run %d: raw round trip %8.0f /s   distributed %8.0f steps/s (%5.1f %% of raw)   "

@@ -10,14 +10,6 @@ namespace fahv::config {
 
 namespace {
 
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& s : items) {
-    if (!out.empty()) out += ", ";
-    out += s;
-  }
-  return out;
-}
 
 // Strict number parsing: the whole scalar must be a number (YAML's .inf and
 // .nan spellings included, so that they can be rejected as non-finite).
@@ -292,6 +284,15 @@ void Section::finish() const {
                         "' (known keys here: " + join(known) + ")");
     }
   }
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) {
+    if (!out.empty()) out += ", ";
+    out += s;
+  }
+  return out;
 }
 
 }  // namespace fahv::config

@@ -95,4 +95,7 @@ class Section {
 /// Text of a scalar node for messages ("<sequence>", "<map>" otherwise).
 std::string describe(const YAML::Node& n);
 
+/// "a, b, c": the lists of choices and known names in error messages.
+std::string join(const std::vector<std::string>& items);
+
 }  // namespace fahv::config

@@ -4,4 +4,4 @@
 file(GLOB fahv_controller_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 fahv_add_module(control
   SOURCES controller.cpp registry.cpp ${fahv_controller_sources}
-  DEPS fahv::model fahv::config fahv::synthesis)
+  DEPS fahv::model fahv::config fahv::gains)

@@ -10,7 +10,7 @@ model::Input Saturation::apply(const model::Input& u) const {
                       std::clamp(u(model::kDeltaE), delta_e_min_rad, delta_e_max_rad));
 }
 
-ModelFollowing model_following(const synthesis::Gains& g, const ControllerInput& in) {
+ModelFollowing model_following(const gains::Gains& g, const ControllerInput& in) {
   ModelFollowing mf;
   const model::State x_dev = in.x - g.x_trim;
   const Vector2 y_trim(g.x_trim(model::kV), g.x_trim(model::kH));

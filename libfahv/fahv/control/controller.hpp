@@ -15,7 +15,7 @@
 
 #include "fahv/config/yaml_reader.hpp"
 #include "fahv/model/state.hpp"
-#include "fahv/synthesis/gains.hpp"
+#include "fahv/gains/gains.hpp"
 
 namespace fahv::control {
 
@@ -55,7 +55,7 @@ class Controller {
   virtual ~Controller() = default;
   virtual std::string_view name() const = 0;
   /// Called once before the run; throws config::ConfigError on bad settings.
-  virtual void configure(const synthesis::Gains& gains, const ControllerSettings& settings) = 0;
+  virtual void configure(const gains::Gains& gains, const ControllerSettings& settings) = 0;
   /// Back to the initial condition (rho_hat(0) = 0, ...).
   virtual void reset() = 0;
   /// u_k for step k; called exactly once per step, in order.
@@ -70,7 +70,7 @@ struct ModelFollowing {
   Vector2 s;               ///< S e
   model::Input u_lin_dev;  ///< the linear part of u, deviation from u*
 };
-ModelFollowing model_following(const synthesis::Gains& g, const ControllerInput& in);
+ModelFollowing model_following(const gains::Gains& g, const ControllerInput& in);
 
 /// Reads controller.saturation {enabled, Phi_min, Phi_max, delta_e_min_deg, delta_e_max_deg}.
 Saturation load_saturation(const config::Section& section);

@@ -25,10 +25,8 @@ std::unique_ptr<Controller> make_controller(std::string_view name) {
   for (const auto& [n, f] : registry()) {
     if (n == name) return f();
   }
-  std::string known;
-  for (const auto& n : controller_names()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown controller '" + std::string(name) + "' (known: " + known +
-                              ")");
+  throw std::invalid_argument("unknown controller '" + std::string(name) +
+                              "' (known: " + config::join(controller_names()) + ")");
 }
 
 std::vector<std::string> controller_names() {

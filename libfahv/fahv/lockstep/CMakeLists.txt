@@ -1,7 +1,8 @@
-# The lockstep protocol over DDS: the loop's samples as messages, and the run
-# loop of each node (plant, reference, controller). Node programs are thin
-# mains around these. Depends on transport (the only Fast DDS user) and loop.
+# The lockstep protocol over DDS, as the three node programs share it: the
+# loop's samples as messages, the peer guard, the reference window, the
+# observer feeds and the node command line. Each node's own loop lives in its
+# folder (plant_node/, reference_node/, controller_node/). Depends on transport
+# (the only Fast DDS user) and run.
 fahv_add_module(lockstep
-  SOURCES message_conversion.cpp peer_guard.cpp node_cli.cpp plant_node_runtime.cpp
-          reference_node_runtime.cpp controller_node_runtime.cpp
-  DEPS fahv::loop fahv::transport fahv_cli11)
+  SOURCES message_conversion.cpp peer_guard.cpp node_cli.cpp
+  DEPS fahv::run fahv::transport fahv::app fahv_cli11)

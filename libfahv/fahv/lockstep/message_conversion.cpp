@@ -1,8 +1,72 @@
 #include "fahv/lockstep/message_conversion.hpp"
 
-#include "fahv/transport/conversions.hpp"
+#include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace fahv::lockstep {
+
+
+builtin_interfaces::msg::Time to_time(double t_s) {
+  if (!std::isfinite(t_s)) {
+    throw std::out_of_range("fahv::lockstep::to_time: the time " + std::to_string(t_s) +
+                            " s is not finite.");
+  }
+  double sec = std::floor(t_s);
+  double nsec = std::round((t_s - sec) * 1e9);
+  if (nsec >= 1e9) {
+    sec += 1.0;
+    nsec -= 1e9;
+  }
+  if (sec < static_cast<double>(std::numeric_limits<std::int32_t>::min()) ||
+      sec > static_cast<double>(std::numeric_limits<std::int32_t>::max())) {
+    throw std::out_of_range("fahv::lockstep::to_time: the time " + std::to_string(t_s) +
+                            " s does not fit builtin_interfaces/Time (int32 seconds).");
+  }
+  builtin_interfaces::msg::Time time;
+  time.sec(static_cast<std::int32_t>(sec));
+  time.nanosec(static_cast<std::uint32_t>(nsec));
+  return time;
+}
+
+double to_seconds(const builtin_interfaces::msg::Time& time) {
+  return static_cast<double>(time.sec()) + static_cast<double>(time.nanosec()) * 1e-9;
+}
+
+void set_controller_name(std::array<std::uint8_t, kControllerNameSize>& field,
+                         std::string_view name) {
+  if (name.size() > kControllerNameSize) {
+    throw std::invalid_argument("fahv::transport: the controller name \"" + std::string(name) +
+                                "\" has " + std::to_string(name.size()) +
+                                " characters; Control.controller holds at most 16.");
+  }
+  for (char c : name) {
+    if (c < 0x20 || c > 0x7e) {
+      throw std::invalid_argument("fahv::transport: the controller name \"" + std::string(name) +
+                                  "\" is not printable ASCII, which Control.controller requires.");
+    }
+  }
+  field.fill(0);
+  for (std::size_t i = 0; i < name.size(); ++i) field[i] = static_cast<std::uint8_t>(name[i]);
+}
+
+void set_controller_name(fahv_msgs::msg::Control& msg, std::string_view name) {
+  set_controller_name(msg.controller(), name);
+}
+
+std::string get_controller_name(const std::array<std::uint8_t, kControllerNameSize>& field) {
+  std::string out;
+  for (std::uint8_t b : field) {
+    if (b == 0) break;
+    out.push_back(static_cast<char>(b));
+  }
+  return out;
+}
+
+std::string get_controller_name(const fahv_msgs::msg::Control& msg) {
+  return get_controller_name(msg.controller());
+}
+
 
 namespace {
 template <std::size_t N, typename V>
@@ -15,9 +79,9 @@ void copy_from(V& dst, const std::array<double, N>& src) {
 }
 }  // namespace
 
-fahv_msgs::msg::PlantState to_message(const loop::StateSample& s) {
+fahv_msgs::msg::PlantState to_message(const run::StateSample& s) {
   fahv_msgs::msg::PlantState m;
-  m.stamp(transport::to_time(s.t));
+  m.stamp(to_time(s.t));
   m.step(s.step);
   m.t(s.t);
   copy_to(m.x(), s.x);
@@ -27,21 +91,21 @@ fahv_msgs::msg::PlantState to_message(const loop::StateSample& s) {
   return m;
 }
 
-loop::StateSample from_message(const fahv_msgs::msg::PlantState& m) {
-  loop::StateSample s;
+run::StateSample from_message(const fahv_msgs::msg::PlantState& m) {
+  run::StateSample s;
   s.step = m.step();
   s.t = m.t();
   copy_from(s.x, m.x());
   copy_from(s.y, m.y());
   copy_from(s.u, m.u());
   s.status =
-      m.status() <= 2 ? static_cast<loop::PlantStatus>(m.status()) : loop::PlantStatus::kAborted;
+      m.status() <= 2 ? static_cast<run::PlantStatus>(m.status()) : run::PlantStatus::kAborted;
   return s;
 }
 
-fahv_msgs::msg::Reference to_message(const loop::ReferenceSample& s) {
+fahv_msgs::msg::Reference to_message(const run::ReferenceSample& s) {
   fahv_msgs::msg::Reference m;
-  m.stamp(transport::to_time(s.t));
+  m.stamp(to_time(s.t));
   m.step(s.step);
   m.t(s.t);
   copy_to(m.r(), s.r);
@@ -50,8 +114,8 @@ fahv_msgs::msg::Reference to_message(const loop::ReferenceSample& s) {
   return m;
 }
 
-loop::ReferenceSample from_message(const fahv_msgs::msg::Reference& m) {
-  loop::ReferenceSample s;
+run::ReferenceSample from_message(const fahv_msgs::msg::Reference& m) {
+  run::ReferenceSample s;
   s.step = m.step();
   s.t = m.t();
   copy_from(s.r, m.r());
@@ -60,32 +124,32 @@ loop::ReferenceSample from_message(const fahv_msgs::msg::Reference& m) {
   return s;
 }
 
-fahv_msgs::msg::Control to_message(const loop::ControlSample& s) {
+fahv_msgs::msg::Control to_message(const run::ControlSample& s) {
   fahv_msgs::msg::Control m;
-  m.stamp(transport::to_time(s.t));
+  m.stamp(to_time(s.t));
   m.step(s.step);
   m.t(s.t);
   copy_to(m.u(), s.u);
   copy_to(m.s(), s.s);
   m.rho_hat(s.rho_hat);
-  transport::set_controller_name(m, s.controller);
+  set_controller_name(m, s.controller);
   return m;
 }
 
-loop::ControlSample from_message(const fahv_msgs::msg::Control& m) {
-  loop::ControlSample s;
+run::ControlSample from_message(const fahv_msgs::msg::Control& m) {
+  run::ControlSample s;
   s.step = m.step();
   s.t = m.t();
   copy_from(s.u, m.u());
   copy_from(s.s, m.s());
   s.rho_hat = m.rho_hat();
-  s.controller = transport::get_controller_name(m);
+  s.controller = get_controller_name(m);
   return s;
 }
 
 rosgraph_msgs::msg::Clock clock_message(double t_s) {
   rosgraph_msgs::msg::Clock c;
-  c.clock(transport::to_time(t_s));
+  c.clock(to_time(t_s));
   return c;
 }
 

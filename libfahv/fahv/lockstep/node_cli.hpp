@@ -1,30 +1,30 @@
 // The command line every lockstep node shares, and the start-up that turns it
-// into a NodeCommon (configuration, vehicle and gains read and validated once).
+// into a NodeCommon (configuration, vehicle and gains read and checked once).
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 
-#include "fahv/lockstep/node_runtimes.hpp"
+#include "fahv/lockstep/node_common.hpp"
 
 namespace fahv::lockstep {
 
 struct NodeArgs {
-  std::string config_file;
-  std::string gains_file;
+  run::FlightArgs flight;
   int domain_id = 0;
-  std::string reference_case;
-  std::string controller;
-  double horizon_s = 0.0;
   bool with_recorder = false;
 };
 
+/// The flight options (run/flight_inputs.hpp), --domain and --with-recorder.
 void add_node_options(CLI::App& app, NodeArgs& args, const std::string& default_config);
-/// Loads everything; throws config::ConfigError / std::runtime_error naming the file.
+/// Loads everything; throws config::ConfigError naming the file and key.
 NodeCommon load_node_common(const NodeArgs& args);
 
 /// Runs `body` with the signal handlers installed; prints the error of a
-/// failure as "<node>: <message>" and returns the node's exit code.
-int run_node_main(const std::string& node, const std::function<void()>& body);
+/// failure as "<node>: <message>" and returns the exit code (app/exit_codes.hpp):
+/// body's own on success, LockstepError's, kExitUsage for a configuration
+/// error, kExitInternal for anything else.
+int run_node_main(const std::string& node, const std::function<int()>& body);
 
 }  // namespace fahv::lockstep

@@ -62,12 +62,12 @@ void PeerGuard::check() const {
     std::string msg = name_ + ": peer " + join(lost_->dropped) +
                       " was lost (its lease expired: crashed or killed)";
     if (!lost_->left.empty()) msg += "; " + join(lost_->left) + " left after it";
-    throw LockstepError(msg + "; stopping", kExitPeer);
+    throw LockstepError(msg + "; stopping", app::kExitPeerLost);
   }
   if (!lost_->left.empty() && std::chrono::steady_clock::now() - lost_->first_left > kLeftGrace) {
     throw LockstepError(
         name_ + ": peer " + join(lost_->left) + " left the run before its end; stopping",
-        kExitPeer);
+        app::kExitPeerLost);
   }
 }
 
@@ -78,9 +78,9 @@ void PeerGuard::wait_matched(const std::vector<Need>& needs, double timeout_s) c
         name_, needs,
         std::chrono::milliseconds(static_cast<std::int64_t>(std::llround(timeout_s * 1000.0))));
   } catch (const std::runtime_error& e) {
-    throw LockstepError(e.what(), kExitPeer);
+    throw LockstepError(e.what(), app::kExitPeerLost);
   }
-  if (!met) throw LockstepError(name_ + ": interrupted while waiting for peers", kExitInterrupted);
+  if (!met) throw LockstepError(name_ + ": interrupted while waiting for peers", app::kExitInterrupted);
 }
 
 }  // namespace fahv::lockstep

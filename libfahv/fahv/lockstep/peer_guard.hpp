@@ -16,20 +16,12 @@
 #include <type_traits>
 #include <vector>
 
+#include "fahv/app/exit_codes.hpp"
 #include "fahv/transport/endpoint.hpp"
 #include "fahv/transport/participant.hpp"
 #include "fahv/transport/signals.hpp"
 
 namespace fahv::lockstep {
-
-/// Exit codes of the node programs, also used by the launcher's messages.
-enum ExitCode : int {
-  kExitOk = 0,
-  kExitConfig = 1,   ///< bad configuration or start-up failure
-  kExitPeer = 2,     ///< a peer was missing, lost or silent
-  kExitAborted = 3,  ///< the plant left the model's domain
-  kExitInterrupted = 130,
-};
 
 class LockstepError : public std::runtime_error {
  public:
@@ -48,10 +40,10 @@ class PeerGuard {
   PeerGuard(transport::Participant& participant, std::vector<std::string> peers,
             double peer_timeout_s);
 
-  /// Blocks until every need is met; throws LockstepError(kExitPeer) naming the
-  /// missing peers per topic after `timeout_s`, or kExitInterrupted on a signal.
+  /// Blocks until every need is met; throws LockstepError(app::kExitPeerLost) naming the
+  /// missing peers per topic after `timeout_s`, or app::kExitInterrupted on a signal.
   void wait_matched(const std::vector<Need>& needs, double timeout_s) const;
-  /// Throws LockstepError(kExitPeer) if one of the peers was lost.
+  /// Throws LockstepError(app::kExitPeerLost) if one of the peers was lost.
   void check() const;
   /// Stop watching (after the last step, peers leave normally).
   void disarm() { armed_ = false; }
@@ -100,14 +92,14 @@ class PeerGuard {
       if (reader.wait_take(out, slice)) return out;
       if (transport::stop_requested()) {
         throw LockstepError(name_ + ": interrupted while waiting for " + describe(what),
-                            kExitInterrupted);
+                            app::kExitInterrupted);
       }
       if (ender != nullptr && ended_by(*ender)) return std::nullopt;
       check();
       if (std::chrono::steady_clock::now() >= deadline) {
         throw LockstepError(name_ + ": no " + describe(what) + " from " + std::string(from) +
                                 " within " + seconds(timeout_s_) + " (peer silent); stopping",
-                            kExitPeer);
+                            app::kExitPeerLost);
       }
     }
   }

@@ -10,7 +10,7 @@
 
 namespace fahv::lockstep {
 
-inline loop::StateSample take_plant_state(const PeerGuard& guard,
+inline run::StateSample take_plant_state(const PeerGuard& guard,
                                           transport::Reader<fahv_msgs::msg::PlantState>& reader,
                                           std::uint64_t expected) {
   const auto x = from_message(guard.take(
@@ -19,7 +19,7 @@ inline loop::StateSample take_plant_state(const PeerGuard& guard,
   if (x.step != expected) {
     throw LockstepError(guard.name() + ": expected the plant state of step " +
                             std::to_string(expected) + ", received step " + std::to_string(x.step),
-                        kExitPeer);
+                        app::kExitPeerLost);
   }
   return x;
 }

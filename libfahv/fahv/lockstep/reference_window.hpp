@@ -25,7 +25,7 @@ class ReferenceWindow {
 
   /// r_k, waiting for it under `guard` if it has not arrived yet. Steps before
   /// k are forgotten: callers ask for steps in increasing order.
-  loop::ReferenceSample take(const PeerGuard& guard, std::uint64_t k) {
+  run::ReferenceSample take(const PeerGuard& guard, std::uint64_t k) {
     for (;;) {
       while (!window_.empty() && window_.front().step < k) window_.pop_front();
       if (!window_.empty()) {
@@ -33,7 +33,7 @@ class ReferenceWindow {
         throw LockstepError(guard.name() + ": the reference of step " + std::to_string(k) +
                                 " is missing (the next one received is step " +
                                 std::to_string(window_.front().step) + ")",
-                            kExitPeer);
+                            app::kExitPeerLost);
       }
       const auto batch = guard.take(
           reader_, [k] { return "reference for step " + std::to_string(k); },
@@ -42,7 +42,7 @@ class ReferenceWindow {
         throw LockstepError(guard.name() + ": a reference batch from reference_node claims " +
                                 std::to_string(batch.count()) + " samples (at most " +
                                 std::to_string(batch.samples().size()) + ")",
-                            kExitPeer);
+                            app::kExitPeerLost);
       }
       for (std::uint32_t i = 0; i < batch.count(); ++i)
         window_.push_back(from_message(batch.samples()[i]));
@@ -51,7 +51,7 @@ class ReferenceWindow {
 
  private:
   transport::Reader<fahv_msgs::msg::ReferenceBatch> reader_;
-  std::deque<loop::ReferenceSample> window_;  ///< consecutive steps, oldest first
+  std::deque<run::ReferenceSample> window_;  ///< consecutive steps, oldest first
 };
 
 }  // namespace fahv::lockstep

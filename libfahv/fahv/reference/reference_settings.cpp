@@ -6,9 +6,17 @@ const char* case_name(Case c) {
   return c == Case::kCase1 ? "case1" : "case2";
 }
 
+std::vector<std::string> case_names() { return {"case1", "case2"}; }
+
+std::optional<Case> parse_case(std::string_view name) {
+  if (name == "case1") return Case::kCase1;
+  if (name == "case2") return Case::kCase2;
+  return std::nullopt;
+}
+
 ReferenceSettings load_reference_settings(const config::Section& section) {
   ReferenceSettings s;
-  s.which = section.choice("case", {"case1", "case2"}) == "case1" ? Case::kCase1 : Case::kCase2;
+  s.which = *parse_case(section.choice("case", case_names()));
   const auto pf = section.section("prefilter");
   s.prefilter_zeta = pf.positive("zeta");
   s.prefilter_omega_n_rad_s = pf.positive("omega_n_rad_s");

@@ -1,6 +1,11 @@
 // Command generation settings (method.md §7): which case, the prefilter, the steps.
 #pragma once
 
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include "fahv/config/yaml_reader.hpp"
 
 namespace fahv::reference {
@@ -26,5 +31,9 @@ struct ReferenceSettings {
 ReferenceSettings load_reference_settings(const config::Section& section);
 
 const char* case_name(Case c);
+/// Every case name, in order ("case1", "case2").
+std::vector<std::string> case_names();
+/// The case of that name, or none.
+std::optional<Case> parse_case(std::string_view name);
 
 }  // namespace fahv::reference

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <type_traits>
 
-#include "fahv/synthesis/file_hash.hpp"
+#include "fahv/gains/file_hash.hpp"
 
 namespace fahv::synthesis {
 namespace {
@@ -125,12 +125,12 @@ SynthesisReport run_synthesis(const SynthesisOptions& o) {
 
   // 5. Gains (Eq. 9, 24-25), physical units.
   stage(rep, "gains", [&] {
-    Gains& g = rep.gains;
+    gains::Gains& g = rep.gains;
     g.created_utc = utc_now();
     g.inputs["vehicle_file"] = o.vehicle_file.string();
-    g.inputs["vehicle_sha256"] = sha256_file(o.vehicle_file);
+    g.inputs["vehicle_sha256"] = gains::sha256_file(o.vehicle_file);
     g.inputs["design_file"] = o.design_file.string();
-    g.inputs["design_sha256"] = sha256_file(o.design_file);
+    g.inputs["design_sha256"] = gains::sha256_file(o.design_file);
     g.inputs["vehicle_file_absolute"] = std::filesystem::weakly_canonical(o.vehicle_file).string();
     g.inputs["design_file_absolute"] = std::filesystem::weakly_canonical(o.design_file).string();
     record_trim_condition(g.inputs, d.trim);
@@ -160,8 +160,8 @@ SynthesisReport run_synthesis(const SynthesisOptions& o) {
     const model::StateMatrix P_bar_inv = rep.lmi.P_bar.inverse();
     const model::StateMatrix P_inv = Dx_inv * P_bar_inv * Dx_inv;
     g.S = rep.sys.B.transpose() * P_inv;  // S = B^T P^-1 (Eq. 9)
-    const InputSquare SB = g.S * rep.sys.B;
-    const Eigen::FullPivLU<InputSquare> sb_lu(SB);
+    const gains::InputSquare SB = g.S * rep.sys.B;
+    const Eigen::FullPivLU<gains::InputSquare> sb_lu(SB);
     if (!sb_lu.isInvertible() || sb_lu.rcond() < 1e-12)
       throw std::runtime_error("S B is singular (rcond " + g17(sb_lu.rcond()) + ")");
     g.SB_inv = sb_lu.inverse();
@@ -210,7 +210,7 @@ SynthesisReport synthesize_to_file(const SynthesisOptions& options,
                                    const std::filesystem::path& out) {
   try {
     SynthesisReport rep = run_synthesis(options);
-    write_gains(rep.gains, out);
+    gains::write_gains(rep.gains, out);
     return rep;
   } catch (...) {
     std::error_code ec;
@@ -219,33 +219,18 @@ SynthesisReport synthesize_to_file(const SynthesisOptions& options,
   }
 }
 
-Freshness check_fresh(const std::filesystem::path& gains_file, const SynthesisOptions& o) {
-  Freshness f;
-  if (!std::filesystem::exists(gains_file)) {
-    f.reason = gains_file.string() + " does not exist";
-    return f;
-  }
+gains::Freshness check_fresh(const std::filesystem::path& gains_file,
+                             const SynthesisOptions& o) {
+  if (!std::filesystem::exists(gains_file)) return {false, gains_file.string() + " does not exist"};
   try {
-    const Gains g = read_gains(gains_file);
-    const auto expect = [&](const std::string& key, const std::string& value) {
-      const auto it = g.inputs.find(key);
-      if (it == g.inputs.end()) throw std::runtime_error("it records no '" + key + "'");
-      if (it->second != value)
-        throw std::runtime_error("'" + key + "' differs (recorded " + it->second + ", now " +
-                                 value + ")");
-    };
-    expect("vehicle_sha256", sha256_file(o.vehicle_file));
-    expect("design_sha256", sha256_file(o.design_file));
-    std::map<std::string, std::string> now;
+    std::map<std::string, std::string> now{
+        {"vehicle_sha256", gains::sha256_file(o.vehicle_file)},
+        {"design_sha256", gains::sha256_file(o.design_file)}};
     record_trim_condition(now, effective_trim(load_design_config(o.design_file).trim, o));
-    for (const auto& [k, v] : now) expect(k, v);
+    return gains::compare_inputs(gains::read_gains(gains_file), gains_file, now);
   } catch (const std::exception& e) {
-    f.reason = gains_file.string() + " is not fresh: " + e.what();
-    return f;
+    return {false, gains_file.string() + " is not fresh: " + e.what()};
   }
-  f.fresh = true;
-  f.reason = gains_file.string() + " is up to date";
-  return f;
 }
 
 }  // namespace fahv::synthesis

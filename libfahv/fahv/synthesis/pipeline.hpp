@@ -12,7 +12,8 @@
 
 #include "fahv/model/vehicle_params.hpp"
 #include "fahv/synthesis/design_config.hpp"
-#include "fahv/synthesis/gains.hpp"
+#include "fahv/gains/gains.hpp"
+#include "fahv/gains/provenance.hpp"
 #include "fahv/synthesis/linear_system.hpp"
 #include "fahv/synthesis/lmi.hpp"
 #include "fahv/synthesis/reference_model.hpp"
@@ -47,7 +48,7 @@ struct SynthesisReport {
   ReferenceModel ref;
   MarginResult margin;
   LmiSolution lmi;  ///< at the r used
-  Gains gains;
+  gains::Gains gains;
   std::map<std::string, double> timings_s;  ///< per stage, wall seconds
   double total_s = 0.0;
 };
@@ -62,14 +63,9 @@ SynthesisReport run_synthesis(const SynthesisOptions& options);
 SynthesisReport synthesize_to_file(const SynthesisOptions& options,
                                    const std::filesystem::path& out);
 
-struct Freshness {
-  bool fresh = false;
-  std::string reason;  ///< why not fresh, or "up to date"
-};
-
 /// The gains file exists, reads and validates, and its recorded vehicle and
 /// design hashes and trim condition match the current inputs.
-Freshness check_fresh(const std::filesystem::path& gains_file, const SynthesisOptions& options);
+gains::Freshness check_fresh(const std::filesystem::path& gains_file, const SynthesisOptions& options);
 
 /// The staged human-readable report.
 std::string format_report(const SynthesisReport& report);

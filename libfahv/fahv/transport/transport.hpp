@@ -1,6 +1,5 @@
 #pragma once
 // Everything of fahv::transport in one include.
-#include "fahv/transport/conversions.hpp"
 #include "fahv/transport/endpoint.hpp"
 #include "fahv/transport/messages.hpp"
 #include "fahv/transport/participant.hpp"

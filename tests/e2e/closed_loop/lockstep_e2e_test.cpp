@@ -1,7 +1,7 @@
 // The distributed closed loop with the real node programs over Fast DDS.
 #include <gtest/gtest.h>
 
-#include "fahv/loop/trace.hpp"
+#include "fahv/run/trace.hpp"
 #include "lockstep_run.hpp"
 
 namespace fahv::e2e {
@@ -9,7 +9,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-loop::Trace inprocess_trace(const std::filesystem::path& dir, const std::filesystem::path& config,
+run::Trace inprocess_trace(const std::filesystem::path& dir, const std::filesystem::path& config,
                             const std::vector<std::string>& extra) {
   const auto trace = dir / "inprocess_trace.csv";
   std::string cmd = bin("tools/inprocess/fahv_inprocess") + " --quiet --config " + config.string() +
@@ -17,7 +17,7 @@ loop::Trace inprocess_trace(const std::filesystem::path& dir, const std::filesys
   for (const auto& e : extra) cmd += " " + e;
   cmd += " > " + (dir / "inprocess.log").string() + " 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  return loop::read_trace(trace);
+  return run::read_trace(trace);
 }
 
 TEST(LockstepE2E, DistributedRunEqualsInProcessRunStepByStep) {
@@ -28,7 +28,7 @@ TEST(LockstepE2E, DistributedRunEqualsInProcessRunStepByStep) {
   ASSERT_EQ(run.plant_code, 0) << run.plant_log;
   ASSERT_EQ(run.reference_code, 0) << run.reference_log;
   ASSERT_EQ(run.controller_code, 0) << run.controller_log;
-  const auto d = loop::read_trace(run.trace);
+  const auto d = run::read_trace(run.trace);
   const auto i = inprocess_trace(dir, config, extra);
   ASSERT_EQ(d.columns, i.columns);
   ASSERT_EQ(d.rows.size(), 2001u);  // steps 0..N

@@ -7,6 +7,7 @@
 #include <exception>
 #include <thread>
 
+#include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/transport/transport.hpp"
 
 int main(int argc, char** argv) {
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
     for (std::uint64_t k = 0; !ft::stop_requested(); ++k) {
       state.step(k);
       state.t(0.01 * static_cast<double>(k));
-      state.stamp(ft::to_time(state.t()));
+      state.stamp(fahv::lockstep::to_time(state.t()));
       if (writer.matched_count() > 0) writer.publish(state);
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }

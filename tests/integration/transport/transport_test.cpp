@@ -1,5 +1,6 @@
 // fahv::transport over real DDS. Each test uses its own domain id (110-120) so
 // that it can run in parallel with other tests.
+#include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/transport/transport.hpp"
 
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@
 #include "fahv/lockstep/observation_writer.hpp"
 
 using namespace fahv::transport;
+using namespace fahv::lockstep;
 using namespace std::chrono_literals;
 using fahv_msgs::msg::Control;
 using fahv_msgs::msg::PlantState;

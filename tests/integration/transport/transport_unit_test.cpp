@@ -8,9 +8,11 @@
 #include <vector>
 
 #include "fahv/transport/batch_codec.hpp"
+#include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/transport/transport.hpp"
 
 using namespace fahv::transport;
+using namespace fahv::lockstep;
 namespace fdds = eprosima::fastdds::dds;
 
 TEST(TransportTopics, NamesFollowRos2Conventions) {

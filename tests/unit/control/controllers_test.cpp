@@ -12,10 +12,10 @@ namespace {
 using namespace fahv::model;
 
 // Synthetic but consistent gains: random A, B; P = I so S = B^T.
-synthesis::Gains test_gains() {
+gains::Gains test_gains() {
   std::mt19937 rng(7);
   std::normal_distribution<double> n(0.0, 1.0);
-  synthesis::Gains g;
+  gains::Gains g;
   g.x_trim = State::Zero();
   g.x_trim(kH) = 85000;
   g.x_trim(kV) = 7700;
@@ -40,7 +40,7 @@ synthesis::Gains test_gains() {
   return g;
 }
 
-ControllerInput test_input(const synthesis::Gains& g, double offset) {
+ControllerInput test_input(const gains::Gains& g, double offset) {
   ControllerInput in;
   in.x = g.x_trim;
   in.x(kV) += 10.0;

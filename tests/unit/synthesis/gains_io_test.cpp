@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "fahv/config/yaml_reader.hpp"
-#include "fahv/synthesis/file_hash.hpp"
+#include "fahv/gains/file_hash.hpp"
 #include "synthesis_fixture.hpp"
 
 namespace fahv::synthesis {
@@ -23,11 +23,11 @@ void expect_bits(double a, double b, const char* name) {
 }
 
 TEST(SynthesisGainsIo, RoundTripBitForBit) {
-  const Gains& g = test::nominal().gains;
+  const gains::Gains& g = test::nominal().gains;
   const auto dir = test::temp_dir("roundtrip");
   const auto file = dir / "gains.yaml";
-  write_gains(g, file);
-  const Gains h = read_gains(file);
+  gains::write_gains(g, file);
+  const gains::Gains h = gains::read_gains(file);
   EXPECT_EQ(h.schema, g.schema);
   EXPECT_EQ(h.created_utc, g.created_utc);
   EXPECT_EQ(h.inputs, g.inputs);
@@ -73,14 +73,14 @@ std::string read_text(const std::filesystem::path& f) {
 void expect_read_error(const std::string& from, const std::string& to, const std::string& key) {
   const auto dir = test::temp_dir("bad");
   const auto file = dir / "gains.yaml";
-  write_gains(test::nominal().gains, file);
+  gains::write_gains(test::nominal().gains, file);
   std::string text = read_text(file);
   const auto pos = text.find(from);
   ASSERT_NE(pos, std::string::npos) << from;
   text.replace(pos, from.size(), to);
   std::ofstream(file) << text;
   try {
-    read_gains(file);
+    gains::read_gains(file);
     FAIL() << "expected ConfigError for " << key;
   } catch (const config::ConfigError& e) {
     const std::string msg = e.what();
@@ -104,19 +104,19 @@ TEST(SynthesisGainsIo, FreshnessFollowsInputHashes) {
   std::filesystem::copy_file(test::design_file(), design);
   SynthesisOptions o = test::nominal_options();
   o.design_file = design;
-  Gains g = test::nominal().gains;
-  g.inputs["design_sha256"] = sha256_file(design);
+  gains::Gains g = test::nominal().gains;
+  g.inputs["design_sha256"] = gains::sha256_file(design);
   g.inputs["design_file"] = design.string();
   const auto out = dir / "gains.yaml";
   EXPECT_FALSE(check_fresh(out, o).fresh);  // missing
-  write_gains(g, out);
-  const Freshness f = check_fresh(out, o);
+  gains::write_gains(g, out);
+  const gains::Freshness f = check_fresh(out, o);
   EXPECT_TRUE(f.fresh) << f.reason;
   SynthesisOptions other = o;
   other.h_ft = 90000.0;
   EXPECT_FALSE(check_fresh(out, other).fresh);  // another trim condition
   std::ofstream(design, std::ios::app) << "# edited\n";
-  const Freshness f2 = check_fresh(out, o);
+  const gains::Freshness f2 = check_fresh(out, o);
   EXPECT_FALSE(f2.fresh);
   EXPECT_NE(f2.reason.find("design_sha256"), std::string::npos) << f2.reason;
 }

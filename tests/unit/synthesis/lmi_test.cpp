@@ -25,7 +25,7 @@ TEST(SynthesisLmi, SolutionPassesVerification) {
   EXPECT_LT(r.lmi.check.max_eig_lmi, 0.0);
   EXPECT_NEAR(r.lmi.check.min_eig_P, 1.0, 1e-9);  // normalized P_bar >= I
   // Independent check from the gains alone (physical P, scaled norm).
-  const Gains& g = r.gains;
+  const gains::Gains& g = r.gains;
   const model::StateMatrix Dinv = g.state_scale.cwiseInverse().asDiagonal();
   const model::StateMatrix P_bar = Dinv * g.P * Dinv;
   const LmiCheck c =
@@ -34,7 +34,7 @@ TEST(SynthesisLmi, SolutionPassesVerification) {
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<model::StateMatrix>(g.P).eigenvalues().minCoeff(), 0.0);
   // S = B^T P^-1 and (S B)^-1.
   EXPECT_LT((g.S * g.P - g.B.transpose()).norm() / g.B.norm(), 1e-9);
-  EXPECT_LT((g.SB_inv * g.S * g.B - InputSquare::Identity()).norm(), 1e-9);
+  EXPECT_LT((g.SB_inv * g.S * g.B - gains::InputSquare::Identity()).norm(), 1e-9);
 }
 
 TEST(SynthesisLmi, BisectionMarginIsTight) {

@@ -10,7 +10,7 @@ namespace {
 
 TEST(SynthesisReferenceModel, MatchingConditionsAtRoundOff) {
   const SynthesisReport& r = test::nominal();
-  const Gains& g = r.gains;
+  const gains::Gains& g = r.gains;
   EXPECT_LT((g.A - g.Am - g.B * g.M).norm() / g.A.norm(), 1e-14);
   EXPECT_LT((g.Bm - g.B * g.G).norm() / g.Bm.norm(), 1e-14);
 }
@@ -21,7 +21,7 @@ TEST(SynthesisReferenceModel, AmIsHurwitz) {
 }
 
 TEST(SynthesisReferenceModel, UnitSteadyStateGainFromRToY) {
-  const Gains& g = test::nominal().gains;
+  const gains::Gains& g = test::nominal().gains;
   const Eigen::Matrix2d dc = -(g.C * g.Am.fullPivLu().solve(g.Bm));
   EXPECT_LT((dc - Eigen::Matrix2d::Identity()).norm(), 1e-10);
 }

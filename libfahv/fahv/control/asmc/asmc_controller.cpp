@@ -2,7 +2,7 @@
 
 namespace fahv::control {
 
-void AsmcController::configure(const synthesis::Gains& gains, const ControllerSettings& settings) {
+void AsmcController::configure(const gains::Gains& gains, const ControllerSettings& settings) {
   gains_ = gains;
   settings_ = settings;
   q_ = gains.q;

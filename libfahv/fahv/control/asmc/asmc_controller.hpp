@@ -16,12 +16,12 @@ namespace fahv::control {
 class AsmcController final : public Controller {
  public:
   std::string_view name() const override { return "asmc"; }
-  void configure(const synthesis::Gains& gains, const ControllerSettings& settings) override;
+  void configure(const gains::Gains& gains, const ControllerSettings& settings) override;
   void reset() override { rho_hat_ = 0.0; }
   ControllerOutput compute(const ControllerInput& in) override;
 
  private:
-  synthesis::Gains gains_;
+  gains::Gains gains_;
   ControllerSettings settings_;
   double q_ = 0.0;
   double delta_ = 0.0;

@@ -2,7 +2,7 @@
 
 namespace fahv::control {
 
-void BaselineController::configure(const synthesis::Gains& gains,
+void BaselineController::configure(const gains::Gains& gains,
                                    const ControllerSettings& settings) {
   gains_ = gains;
   settings_ = settings;

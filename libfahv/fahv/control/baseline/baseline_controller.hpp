@@ -10,12 +10,12 @@ namespace fahv::control {
 class BaselineController final : public Controller {
  public:
   std::string_view name() const override { return "baseline"; }
-  void configure(const synthesis::Gains& gains, const ControllerSettings& settings) override;
+  void configure(const gains::Gains& gains, const ControllerSettings& settings) override;
   void reset() override {}
   ControllerOutput compute(const ControllerInput& in) override;
 
  private:
-  synthesis::Gains gains_;
+  gains::Gains gains_;
   ControllerSettings settings_;
 };
 

@@ -1,0 +1,62 @@
+#include "fahv/app/command_line.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+
+#include "fahv/config/yaml_reader.hpp"
+
+namespace fahv::app {
+
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return kExitOk;
+  } catch (const CLI::CallForAllHelp&) {
+    std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: usage error: %s (see %s --help)\n", app.get_name().c_str(),
+                 e.what(), app.get_name().c_str());
+    return kExitUsage;
+  }
+  return std::nullopt;
+}
+
+int default_domain_id() {
+  const char* env = std::getenv("ROS_DOMAIN_ID");
+  if (env == nullptr || *env == '\0') return 0;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(env, &end, 10);
+  if (errno != 0 || *end != '\0' || v < 0 || v > 232) {
+    throw CLI::ValidationError("ROS_DOMAIN_ID",
+                               "'" + std::string(env) + "': expected an integer in [0, 232]");
+  }
+  return static_cast<int>(v);
+}
+
+void add_domain_option(CLI::App& app, int& domain_id) {
+  app.add_option("--domain", domain_id, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")
+      ->check(CLI::Range(0, 232));
+  // ROS_DOMAIN_ID is read when the option is absent, after parsing, so that a
+  // bad variable is a usage error only for programs that would use it.
+  app.preparse_callback([&domain_id](std::size_t) { domain_id = default_domain_id(); });
+}
+
+int run_guarded(const std::string& program, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "%s: configuration error: %s\n", program.c_str(), e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+    return kExitInternal;
+  }
+}
+
+}  // namespace fahv::app

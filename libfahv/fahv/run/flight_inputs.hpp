@@ -1,0 +1,40 @@
+// Everything a flight reads before step 0, the same for every node and for
+// fahv_inprocess: the run configuration, the vehicle it names and the gains
+// file, checked against each other. The command-line options that choose them
+// are declared here once.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "fahv/gains/gains.hpp"
+#include "fahv/model/vehicle_params.hpp"
+#include "fahv/run/run_config.hpp"
+
+namespace fahv::run {
+
+struct FlightInputs {
+  RunConfig config;
+  model::VehicleParams nominal;  ///< the vehicle file's parameters (before uncertainty)
+  gains::Gains gains;
+};
+
+struct FlightArgs {
+  std::string config_file;
+  std::string gains_file;
+  std::optional<std::string> reference_case;
+  std::optional<std::string> controller;
+  std::optional<double> horizon_s;
+};
+
+/// --config, --gains (required), --case, --controller, --horizon.
+void add_flight_options(CLI::App& app, FlightArgs& args, const std::string& default_config);
+
+/// Reads and validates the three files; throws config::ConfigError naming the
+/// file and key (or the option), including for a gains file made for another
+/// vehicle than the one the configuration flies.
+FlightInputs load_flight_inputs(const FlightArgs& args);
+
+}  // namespace fahv::run

@@ -1,0 +1,58 @@
+#include "fahv/run/inprocess_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "fahv/run/controller_process.hpp"
+#include "fahv/run/plant_process.hpp"
+#include "fahv/run/trace.hpp"
+
+namespace fahv::run {
+
+RunSummary run_inprocess(const RunConfig& config, const model::VehicleParams& nominal,
+                         const gains::Gains& gains, const InProcessOptions& options) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  PlantProcess plant(config, nominal, gains);
+  reference::ReferenceGenerator reference(
+      reference::ReferenceModel{gains.x_trim, gains.u_trim, gains.Am, gains.Bm}, config.reference,
+      nominal, config.loop.control_period_s);
+  ControllerProcess controller(config, gains);
+  SummaryAccumulator acc(controller.name(), reference::case_name(config.reference.which),
+                         config.loop.control_period_s);
+  std::optional<TraceWriter> trace;
+  if (options.trace_file) trace.emplace(*options.trace_file);
+
+  const auto progress_every = static_cast<std::uint64_t>(
+      std::max(1.0, std::round(config.loop.progress_interval_s / config.loop.control_period_s)));
+  std::string failure;
+  for (;;) {
+    const StateSample& x = plant.current();
+    const ReferenceSample& r = reference.sample();
+    acc.add(x, r);
+    if (plant.done()) {
+      if (trace) trace->write(x, r, nullptr);
+      if (options.on_step) options.on_step(x, r, nullptr);
+      break;
+    }
+    ControlSample u;
+    try {
+      u = controller.compute(x, r);
+    } catch (const std::exception& e) {
+      failure = std::string("controller failed: ") + e.what();
+      break;
+    }
+    acc.add(u);
+    if (trace) trace->write(x, r, &u);
+    if (options.on_step) options.on_step(x, r, &u);
+    if (options.on_progress && x.step % progress_every == 0 && x.step > 0) {
+      options.on_progress(x, acc);
+    }
+    plant.advance(u);
+    reference.advance();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (!failure.empty()) return acc.finish(RunMode::kInProcess, RunStatus::kFailed, failure, wall);
+  return acc.finish(RunMode::kInProcess, plant.end_status(), plant.abort_reason(), wall);
+}
+
+}  // namespace fahv::run

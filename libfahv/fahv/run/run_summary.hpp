@@ -1,0 +1,61 @@
+// What a run achieved: tracking errors, attitude and input ranges (method.md §7
+// acceptance figures), plus the timing the caller measured. Fed step by step by
+// whoever sees the plant state and the reference of the same step (the plant
+// node, or the in-process runner), so both paths report the same numbers.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "fahv/run/run_status.hpp"
+#include "fahv/run/samples.hpp"
+
+namespace fahv::run {
+
+struct RunSummary {
+  std::string controller;
+  std::string reference_case;
+  RunMode mode = RunMode::kInProcess;
+  RunStatus status = RunStatus::kRunning;
+  std::string reason;       ///< why it stopped early, "" when finished
+  std::uint64_t steps = 0;  ///< lockstep steps completed
+  double sim_time_s = 0.0;
+  double control_period_s = 0.0;
+  double max_abs_e_V_ft_s = 0.0, final_e_V_ft_s = 0.0;  ///< V - V_ref
+  double max_abs_e_h_ft = 0.0, final_e_h_ft = 0.0;      ///< h - h_ref
+  double max_abs_alpha_deg = 0.0;
+  double max_abs_gamma_deg = 0.0;
+  double Phi_min = 0.0, Phi_max = 0.0;
+  double delta_e_min_deg = 0.0, delta_e_max_deg = 0.0;
+  double max_abs_s = 0.0;  ///< max ||s||
+  double final_rho_hat = 0.0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;  ///< simulated seconds per wall second
+  double steps_per_second = 0.0;  ///< lockstep steps per wall second
+
+  std::string to_json() const;
+  std::string to_text() const;
+};
+
+class SummaryAccumulator {
+ public:
+  SummaryAccumulator(std::string controller, std::string reference_case, double control_period_s);
+  /// The plant state and the reference of the same step.
+  void add(const StateSample& x, const ReferenceSample& r);
+  void add(const ControlSample& u);
+  /// The summary so far (status running, no timing).
+  RunSummary summary() const { return s_; }
+  /// The summary of the ended run: its mode, how it ended and why, and the
+  /// timing from the wall time it took.
+  RunSummary finish(RunMode mode, RunStatus status, std::string reason, double wall_time_s) const;
+  /// Latest errors, for progress lines.
+  double last_e_V() const { return last_e_V_; }
+  double last_e_h() const { return last_e_h_; }
+
+ private:
+  RunSummary s_;
+  bool have_u_ = false;
+  double last_e_V_ = 0.0, last_e_h_ = 0.0;
+};
+
+}  // namespace fahv::run

@@ -1,0 +1,23 @@
+// The plant node's loop: the nonlinear vehicle over DDS, master of simulated
+// time (the step protocol: fahv/lockstep/node_common.hpp).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "fahv/lockstep/node_common.hpp"
+#include "fahv/run/run_summary.hpp"
+
+namespace fahv::plant_node {
+
+struct PlantNodeOptions {
+  lockstep::NodeCommon common;
+  std::optional<std::filesystem::path> trace_file;
+  bool progress = true;
+};
+
+/// Flies the run; returns the summary (status finished or aborted). Throws
+/// lockstep::LockstepError when a peer is missing, lost or silent.
+run::RunSummary run_plant_node(const PlantNodeOptions& options);
+
+}  // namespace fahv::plant_node
