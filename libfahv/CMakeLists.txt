@@ -13,13 +13,14 @@
 #   recording  MCAP writer and reader
 set(FAHV_LIB_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
-# fahv_add_module(name SOURCES ... DEPS ...): one static library per module.
+# fahv_add_module(name SOURCES ... DEPS ... [PRIVATE_DEPS ...]): one static
+# library per module; PRIVATE_DEPS are used by its sources, not its headers.
 function(fahv_add_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(fahv_${name} STATIC ${ARG_SOURCES})
   add_library(fahv::${name} ALIAS fahv_${name})
   target_include_directories(fahv_${name} PUBLIC ${FAHV_LIB_ROOT})
-  target_link_libraries(fahv_${name} PUBLIC ${ARG_DEPS} PRIVATE fahv_warnings)
+  target_link_libraries(fahv_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS} fahv_warnings)
   set_target_properties(fahv_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 

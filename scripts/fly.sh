@@ -8,13 +8,16 @@
 #
 # Synthesis runs first when the gains are missing or stale (their recorded input
 # hashes differ from the vehicle and design files). A process that fails makes
-# the launcher stop the others and exit non-zero, naming it; Ctrl-C stops all.
+# the launcher stop the others and exit with that process's code, naming it;
+# Ctrl-C stops all. Exit codes: the project's table (fahv_config exit-codes,
+# README "Exit codes"); configuration is read by fahv_config, never by hand.
 set -uo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FAHV_BUILD_DIR:-$repo/build}"
+FAHV_EXIT_USAGE=2  # until the table is read below (fahv_config may not be built yet)
 say() { printf 'fly: %s\n' "$*"; }
-die() { printf 'fly: error: %s\n' "$*" >&2; exit 2; }
+die() { printf 'fly: error: %s\n' "$*" >&2; exit "$FAHV_EXIT_USAGE"; }
 usage() { sed -n '6,7p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 case_name="" controller="" config="$repo/config/sim.yaml" domain="${ROS_DOMAIN_ID:-0}"
@@ -39,15 +42,21 @@ done
 [[ -f "$config" ]] || die "configuration file '$config' does not exist"
 [[ "$domain" =~ ^[0-9]+$ ]] && ((domain <= 232)) || die "--domain '$domain': expected 0..232"
 for exe in plant_node/plant_node reference_node/reference_node controller_node/controller_node \
-           synthesis_tool/synthesis_tool; do
+           synthesis_tool/synthesis_tool tools/config/fahv_config; do
   [[ -x "$build/$exe" ]] || die "$build/$exe is missing: run scripts/setup.sh first"
 done
+fahv_config="$build/tools/config/fahv_config"
+eval "$("$fahv_config" exit-codes)" || die "cannot read the exit-code table from $fahv_config"
+# The whole run configuration is checked before anything is created.
+"$fahv_config" check "$config" || exit "$FAHV_EXIT_USAGE"
 recorder="$build/recorder_node/recorder_node"
 if ((record)) && [[ ! -x "$recorder" ]]; then
   say "recorder_node is not built: running without a recording"
   record=0
 fi
-[[ -z "$controller" ]] && controller="$(sed -n 's/^  name: *\([A-Za-z0-9_]*\).*/\1/p' "$config" | head -1)"
+if [[ -z "$controller" ]]; then
+  controller="$("$fahv_config" get "$config" controller.name)" || exit "$FAHV_EXIT_USAGE"
+fi
 
 # --- the run folder ----------------------------------------------------------
 if [[ -z "$out" ]]; then
@@ -60,19 +69,10 @@ mkdir -p "$out/config" "$out/logs" || die "cannot create '$out'"
 out="$(cd "$out" && pwd)"
 
 # The configuration used, self-contained: sim.yaml points at the copies.
-config_dir="$(cd "$(dirname "$config")" && pwd)"
-field() { sed -n "s/^$1: *\([^ #]*\).*/\1/p" "$config" | head -1; }
-abs() { [[ "$1" = /* ]] && echo "$1" || echo "$config_dir/$1"; }
-vehicle="$(abs "$(field vehicle_file)")"
-design="$(abs "$(field design_file)")"
-[[ -f "$vehicle" ]] || die "vehicle_file '$vehicle' named in $config does not exist"
-[[ -f "$design" ]] || die "design_file '$design' named in $config does not exist"
-cp "$vehicle" "$out/config/vehicle.yaml"
-cp "$design" "$out/config/design.yaml"
-sed -e 's|^vehicle_file:.*|vehicle_file: vehicle.yaml   # copied by fly.sh|' \
-    -e 's|^design_file:.*|design_file: design.yaml     # copied by fly.sh|' \
-    "$config" > "$out/config/sim.yaml"
+"$fahv_config" snapshot "$config" "$out/config" || exit "$FAHV_EXIT_USAGE"
 run_config="$out/config/sim.yaml"
+vehicle="$out/config/vehicle.yaml"
+design="$out/config/design.yaml"
 
 # --- gains: synthesize when missing or stale ----------------------------------
 synth="$build/synthesis_tool/synthesis_tool"
@@ -82,9 +82,12 @@ if "$synth" --check-fresh "$cache" --vehicle "$vehicle" --design "$design" >/dev
   say "gains up to date ($cache)"
 else
   say "synthesizing gains (missing or stale)"
-  if ! "$synth" --vehicle "$vehicle" --design "$design" --out "$cache" > "$out/logs/synthesis_tool.log" 2>&1; then
+  "$synth" --vehicle "$vehicle" --design "$design" --out "$cache" > "$out/logs/synthesis_tool.log" 2>&1
+  code=$?
+  if ((code != 0)); then
     tail -20 "$out/logs/synthesis_tool.log" >&2
-    die "synthesis_tool failed (log: $out/logs/synthesis_tool.log)"
+    printf 'fly: error: synthesis_tool failed with code %d (log: %s)\n' "$code" "$out/logs/synthesis_tool.log" >&2
+    exit "$code"
   fi
   grep -E "r\*|eig\(Am\)|residual" "$out/logs/synthesis_tool.log" | head -8 | sed 's/^/  /'
 fi
@@ -100,7 +103,7 @@ cleanup() {
   wait 2>/dev/null
 }
 interrupted=0
-trap 'interrupted=1; say "interrupted: stopping every node"; cleanup; exit 130' INT TERM
+trap 'interrupted=1; say "interrupted: stopping every node"; cleanup; exit "$FAHV_EXIT_INTERRUPTED"' INT TERM
 
 common=(--config "$run_config" --gains "$out/gains.yaml" --domain "$domain" --case "$case_name"
         --controller "$controller")
@@ -184,5 +187,5 @@ if [[ -f "$out/summary.txt" ]]; then
   awk -v a="$t0" -v b="$t1" 'BEGIN { printf "  launcher wall time     %.3f s (start-up, run and shutdown)\n", b - a }'
 fi
 say "run folder $out"
-[[ -z "$failed" ]] || exit 1
-exit 0
+[[ -z "$failed" ]] || exit "$failed_code"
+exit "$FAHV_EXIT_OK"

@@ -5,9 +5,10 @@
 //                  [--h FT --V FT_S --gamma-deg DEG] [--quiet]
 //   synthesis_tool --check-fresh gains.yaml [--vehicle ..] [--design ..] [--h ..]
 //
-// Exit codes: 0 success (or fresh), 1 not fresh, 2 synthesis or configuration
-// failure. On a failed synthesis an existing file at --out is removed, so a
-// stale gains file is never mistaken for the new result.
+// Exit codes (fahv/app/exit_codes.hpp): 0 success (or fresh), 6 not fresh,
+// 2 configuration or usage error, 3 a synthesis stage or check failed. On a
+// failed synthesis an existing file at --out is removed, so a stale gains file
+// is never mistaken for the new result.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -15,12 +16,15 @@
 #include <optional>
 #include <string>
 
+#include "fahv/app/command_line.hpp"
 #include "fahv/config/yaml_reader.hpp"
 #include "fahv/synthesis/pipeline.hpp"
 
 int main(int argc, char** argv) {
   namespace syn = fahv::synthesis;
-  CLI::App app{"fahvsim synthesis: trim, linearization, reference model, Theorem 1 LMI, gains"};
+  namespace app_codes = fahv::app;
+  CLI::App app{"fahvsim synthesis: trim, linearization, reference model, Theorem 1 LMI, gains",
+               "synthesis_tool"};
   std::string vehicle = std::string(FAHV_CONFIG_DIR) + "/vehicle.yaml";
   std::string design = std::string(FAHV_CONFIG_DIR) + "/design.yaml";
   std::string out, check_fresh;
@@ -31,14 +35,14 @@ int main(int argc, char** argv) {
   auto* out_opt = app.add_option("--out", out, "gains file to write (atomically)");
   auto* fresh_opt =
       app.add_option("--check-fresh", check_fresh,
-                     "exit 0 if this gains file matches the current inputs, 1 if not");
+                     "exit 0 if this gains file matches the current inputs, 6 if not");
   app.add_option("--h", h, "trim altitude, ft (overrides the design file)");
   app.add_option("--V", V, "trim speed, ft/s (overrides the design file)");
   app.add_option("--gamma-deg", gamma_deg,
                  "trim flight-path angle, deg (overrides the design file)");
   app.add_flag("--quiet", quiet, "print only errors");
   out_opt->excludes(fresh_opt);
-  CLI11_PARSE(app, argc, argv);
+  if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;
 
   syn::SynthesisOptions opt;
   opt.vehicle_file = vehicle;
@@ -50,23 +54,27 @@ int main(int argc, char** argv) {
   if (!check_fresh.empty()) {
     const fahv::gains::Freshness f = syn::check_fresh(check_fresh, opt);
     if (!quiet) std::cout << f.reason << "\n";
-    return f.fresh ? 0 : 1;
+    return f.fresh ? app_codes::kExitOk : app_codes::kExitCheckNo;
   }
   if (out.empty()) {
-    std::cerr << "synthesis_tool: --out is required (or --check-fresh)\n";
-    return 2;
+    std::cerr << "synthesis_tool: usage error: --out is required (or --check-fresh)\n";
+    return app_codes::kExitUsage;
   }
+  int code = app_codes::kExitInternal;
   try {
     const syn::SynthesisReport rep = syn::synthesize_to_file(opt, out);
     if (!quiet) std::cout << syn::format_report(rep) << "wrote " << out << "\n";
     return 0;
   } catch (const fahv::config::ConfigError& e) {
     std::cerr << "synthesis_tool: configuration error: " << e.what() << "\n";
+    code = app_codes::kExitUsage;
   } catch (const syn::SynthesisError& e) {
     std::cerr << "synthesis_tool: synthesis failed in stage " << e.what() << "\n";
+    code = app_codes::kExitRunFailed;
   } catch (const std::exception& e) {
     std::cerr << "synthesis_tool: " << e.what() << "\n";
+    code = app_codes::kExitInternal;
   }
   std::cerr << "synthesis_tool: no gains file written; " << out << " does not exist\n";
-  return 2;
+  return code;
 }

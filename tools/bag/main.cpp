@@ -1,20 +1,46 @@
 // fahv_bag: inspect and export fahvsim MCAP recordings.
-//   fahv_bag info RUN.mcap [--recover]
-//   fahv_bag export RUN.mcap --csv DIR [--topic /fahv/plant/state ...] [--recover]
-#include <CLI/CLI.hpp>
+//   fahv_bag info RUN.mcap|RUN_DIR [--recover]
+//   fahv_bag export RUN.mcap|RUN_DIR --csv DIR [--topic /fahv/plant/state ...] [--recover]
+// A run folder (fly.sh's) stands for its recording.mcap.
+// Exit codes: fahv/app/exit_codes.hpp (2: no such file or a bad option).
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
+#include "fahv/app/command_line.hpp"
+#include "fahv/config/yaml_reader.hpp"
+
+namespace {
+
+// A run folder names its recording; a file is taken as it is.
+std::filesystem::path recording_of(const std::filesystem::path& arg) {
+  if (!std::filesystem::is_directory(arg)) {
+    if (!std::filesystem::is_regular_file(arg))
+      throw fahv::config::ConfigError(arg.string() +
+                                      ": no such file or run folder (expected an MCAP file or "
+                                      "a run folder with recording.mcap)");
+    return arg;
+  }
+  const auto file = arg / "recording.mcap";
+  if (!std::filesystem::is_regular_file(file))
+    throw fahv::config::ConfigError(arg.string() +
+                                    ": a folder without recording.mcap (expected an MCAP file "
+                                    "or a run folder)");
+  return file;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"fahv_bag: inspect (info) and export (export --csv) fahvsim MCAP recordings"};
+  CLI::App app{"fahv_bag: inspect (info) and export (export --csv) fahvsim MCAP recordings",
+               "fahv_bag"};
   app.require_subcommand(1);
 
   std::string info_file;
   bool info_recover = false;
   auto* info = app.add_subcommand(
       "info", "Print topics, types, message counts, duration and chunks of a recording");
-  info->add_option("file", info_file, "MCAP file")->required();
+  info->add_option("file", info_file, "MCAP file or run folder")->required();
   info->add_flag("--recover", info_recover, "Ignore the summary and scan the data section");
 
   std::string export_file;
@@ -23,17 +49,15 @@ int main(int argc, char** argv) {
   bool export_recover = false;
   auto* exp =
       app.add_subcommand("export", "Export every topic of a recording to CSV, one file per topic");
-  exp->add_option("file", export_file, "MCAP file")->required();
+  exp->add_option("file", export_file, "MCAP file or run folder")->required();
   exp->add_option("--csv", csv_dir, "Output folder (created if missing)")->required();
   exp->add_option("--topic", topics, "Export only this topic (repeatable)");
   exp->add_flag("--recover", export_recover, "Ignore the summary and scan the data section");
 
-  CLI11_PARSE(app, argc, argv);
-  try {
-    if (*info) return fahv::bag::run_info(info_file, info_recover, std::cout);
-    return fahv::bag::run_export(export_file, csv_dir, topics, export_recover, std::cout);
-  } catch (const std::exception& e) {
-    std::cerr << "fahv_bag: " << e.what() << '\n';
-    return 1;
-  }
+  if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;
+  return fahv::app::run_guarded("fahv_bag", [&] {
+    if (*info) return fahv::bag::run_info(recording_of(info_file), info_recover, std::cout);
+    return fahv::bag::run_export(recording_of(export_file), csv_dir, topics, export_recover,
+                                 std::cout);
+  });
 }

@@ -3,7 +3,6 @@
 // batch studies; reference for the distributed-equals-in-process check.
 // Exit codes: fahv/app/exit_codes.hpp (0 finished, 3 failed, 4 aborted, 2 usage).
 #include <cstdio>
-#include <fstream>
 #include <string>
 
 #include "fahv/app/command_line.hpp"
@@ -15,17 +14,15 @@ int main(int argc, char** argv) {
   CLI::App app{"Fly one case in-process (no DDS) and print the run summary", "fahv_inprocess"};
   run::FlightArgs args;
   run::add_flight_options(app, args, FAHV_DEFAULT_SIM);
-  std::string trace_file, summary_json, summary_txt;
+  run::FlightOutputs outputs;
+  run::add_output_options(app, outputs);
   bool quiet = false;
-  app.add_option("--trace", trace_file, "write a full-precision per-step trace (CSV)");
-  app.add_option("--summary-json", summary_json, "write the summary as JSON");
-  app.add_option("--summary-txt", summary_txt, "write the summary as text");
   app.add_flag("--quiet", quiet, "no progress lines");
   if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;
   return fahv::app::run_guarded("fahv_inprocess", [&] {
     const run::FlightInputs in = run::load_flight_inputs(args);
     run::InProcessOptions opt;
-    if (!trace_file.empty()) opt.trace_file = trace_file;
+    if (!outputs.trace_file.empty()) opt.trace_file = outputs.trace_file;
     if (!quiet) {
       opt.on_progress = [&](const run::StateSample& x, const run::SummaryAccumulator& a) {
         std::fprintf(stderr, "  t = %7.1f / %.0f s   e_V = %+9.4f ft/s   e_h = %+9.3f ft\n", x.t,
@@ -34,8 +31,7 @@ int main(int argc, char** argv) {
     }
     const auto s = run::run_inprocess(in.config, in.nominal, in.gains, opt);
     std::fputs(s.to_text().c_str(), stdout);
-    if (!summary_json.empty()) std::ofstream(summary_json) << s.to_json();
-    if (!summary_txt.empty()) std::ofstream(summary_txt) << s.to_text();
+    run::write_summary_files(s, outputs);
     if (s.status != run::RunStatus::kFinished) {
       std::fprintf(stderr, "fahv_inprocess: run %s: %s\n", std::string(to_string(s.status)).c_str(),
                    s.reason.c_str());

@@ -7,6 +7,7 @@
 #include <exception>
 #include <string>
 
+#include "fahv/app/command_line.hpp"
 #include "fahv/model/vehicle_model.hpp"
 
 namespace {
@@ -80,9 +81,9 @@ int main(int argc, char** argv) {
       ->needs(pt);
   app.add_option("--eta2", eta2, "second elastic coordinate (default: static deflection)")
       ->needs(pt);
-  CLI11_PARSE(app, argc, argv);
+  if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;
 
-  try {
+  return fahv::app::run_guarded("fahv_model_report", [&] {
     using namespace fahv::model;
     const VehicleParams p = load_vehicle_params(vehicle_file);
     auto make_point = [&](double h_ft, double V_fps, double a_deg, double th_deg, double q_dps,
@@ -109,9 +110,6 @@ int main(int argc, char** argv) {
           make_point(h, V, alpha_deg, theta_deg, Q_deg_s, Phi, delta_e_deg, eta1, eta2);
       print_point(p, "user point", x2, u2, jacobians);
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fahv_model_report: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return static_cast<int>(fahv::app::kExitOk);
+  });
 }

@@ -4,12 +4,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 
 #include "fahv/config/yaml_reader.hpp"
 
 namespace fahv::app {
 
 std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
+  if (app.get_name().empty() && argc > 0) {
+    app.name(std::filesystem::path(argv[0]).filename().string());
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -15,6 +15,7 @@ enum ExitCode : int {
   kExitRunFailed = 3,     ///< the run started and failed (controller error, output write error)
   kExitRunAborted = 4,    ///< the plant left the model's domain (|alpha| limit, non-finite state)
   kExitPeerLost = 5,      ///< a peer was missing at start-up, lost or silent during the run
+  kExitCheckNo = 6,       ///< a check answered no (synthesis_tool --check-fresh: gains stale)
   kExitInterrupted = 130  ///< stopped by SIGINT or SIGTERM
 };
 
@@ -24,13 +25,14 @@ struct ExitCodeInfo {
   std::string_view meaning;
 };
 
-inline constexpr std::array<ExitCodeInfo, 7> kExitCodes{{
+inline constexpr std::array<ExitCodeInfo, 8> kExitCodes{{
     {kExitOk, "OK", "success"},
     {kExitInternal, "INTERNAL", "unexpected failure"},
     {kExitUsage, "USAGE", "bad command line or configuration; nothing flown or written"},
     {kExitRunFailed, "RUN_FAILED", "the run started and failed"},
     {kExitRunAborted, "RUN_ABORTED", "the plant left the model's domain"},
     {kExitPeerLost, "PEER_LOST", "a peer was missing, lost or silent"},
+    {kExitCheckNo, "CHECK_NO", "a check answered no (stale gains)"},
     {kExitInterrupted, "INTERRUPTED", "stopped by SIGINT or SIGTERM"},
 }};
 

@@ -1,5 +1,7 @@
 #include "fahv/model/disturbance.hpp"
 
+#include "fahv/config/yaml_reader.hpp"
+
 #include <cmath>
 #include <vector>
 

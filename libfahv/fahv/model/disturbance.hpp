@@ -8,8 +8,11 @@
 #include <array>
 #include <string>
 
-#include "fahv/config/yaml_reader.hpp"
 #include "fahv/model/state.hpp"
+
+namespace fahv::config {
+class Section;  // fahv/config/yaml_reader.hpp; only the loaders below need it
+}  // namespace fahv::config
 
 namespace fahv::model {
 

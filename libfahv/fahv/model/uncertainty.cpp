@@ -1,5 +1,7 @@
 #include "fahv/model/uncertainty.hpp"
 
+#include "fahv/config/yaml_reader.hpp"
+
 #include <stdexcept>
 #include <string>
 

@@ -5,8 +5,11 @@
 #include <array>
 #include <string_view>
 
-#include "fahv/config/yaml_reader.hpp"
 #include "fahv/model/vehicle_params.hpp"
+
+namespace fahv::config {
+class Section;  // fahv/config/yaml_reader.hpp; only the loaders below need it
+}  // namespace fahv::config
 
 namespace fahv::model {
 

@@ -1,5 +1,7 @@
 #include "fahv/model/vehicle_params.hpp"
 
+#include "fahv/config/yaml_reader.hpp"
+
 namespace fahv::model {
 
 VehicleParams load_vehicle_params(const std::filesystem::path& file) {

@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <string>
 
-#include "fahv/config/yaml_reader.hpp"
+
+namespace fahv::config {
+class Section;  // fahv/config/yaml_reader.hpp; only the loaders below need it
+}  // namespace fahv::config
 
 namespace fahv::model {
 

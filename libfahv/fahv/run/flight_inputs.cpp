@@ -1,5 +1,8 @@
 #include "fahv/run/flight_inputs.hpp"
 
+#include <fstream>
+#include <stdexcept>
+
 #include "fahv/gains/provenance.hpp"
 
 namespace fahv::run {
@@ -14,6 +17,26 @@ void add_flight_options(CLI::App& app, FlightArgs& args, const std::string& defa
   app.add_option("--case", args.reference_case, "case1 | case2 (default: the configuration's)");
   app.add_option("--controller", args.controller, "controller name (default: the configuration's)");
   app.add_option("--horizon", args.horizon_s, "horizon, s (default: the configuration's)");
+}
+
+void add_output_options(CLI::App& app, FlightOutputs& outputs) {
+  app.add_option("--trace", outputs.trace_file, "write a full-precision per-step trace (CSV)");
+  app.add_option("--summary-json", outputs.summary_json, "write the run summary as JSON");
+  app.add_option("--summary-txt", outputs.summary_txt, "write the run summary as text");
+}
+
+namespace {
+void write_text(const std::string& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(file + ": cannot write the run summary");
+}
+}  // namespace
+
+void write_summary_files(const RunSummary& summary, const FlightOutputs& outputs) {
+  if (!outputs.summary_json.empty()) write_text(outputs.summary_json, summary.to_json());
+  if (!outputs.summary_txt.empty()) write_text(outputs.summary_txt, summary.to_text());
 }
 
 FlightInputs load_flight_inputs(const FlightArgs& args) {

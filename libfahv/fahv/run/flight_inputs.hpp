@@ -12,6 +12,7 @@
 #include "fahv/gains/gains.hpp"
 #include "fahv/model/vehicle_params.hpp"
 #include "fahv/run/run_config.hpp"
+#include "fahv/run/run_summary.hpp"
 
 namespace fahv::run {
 
@@ -31,6 +32,21 @@ struct FlightArgs {
 
 /// --config, --gains (required), --case, --controller, --horizon.
 void add_flight_options(CLI::App& app, FlightArgs& args, const std::string& default_config);
+
+/// What the program that sees the whole flight (plant_node, fahv_inprocess)
+/// writes: the trace and the summary.
+struct FlightOutputs {
+  std::string trace_file;
+  std::string summary_json;
+  std::string summary_txt;
+};
+
+/// --trace, --summary-json, --summary-txt.
+void add_output_options(CLI::App& app, FlightOutputs& outputs);
+
+/// Writes the summary files that were asked for; throws std::runtime_error
+/// naming the file when one cannot be written.
+void write_summary_files(const RunSummary& summary, const FlightOutputs& outputs);
 
 /// Reads and validates the three files; throws config::ConfigError naming the
 /// file and key (or the option), including for a gains file made for another

@@ -39,8 +39,10 @@ eprosima::fastrtps::Duration_t to_duration(std::chrono::nanoseconds d) {
                                         static_cast<std::uint32_t>((d - s).count()));
 }
 
+// What topics, writers and readers all carry: reliability, durability, history
+// and its resource limits.
 template <class Qos>
-void apply_common(Qos& q, const Settings& s) {
+void apply_delivery(Qos& q, const Settings& s) {
   q.reliability().kind =
       s.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
@@ -50,6 +52,12 @@ void apply_common(Qos& q, const Settings& s) {
   q.resource_limits().max_instances = 1;  // unkeyed types: one instance
   q.resource_limits().max_samples_per_instance = s.max_samples;
   q.resource_limits().allocated_samples = s.max_samples;
+}
+
+// Writers and readers: delivery plus the endpoint-only policies.
+template <class Qos>
+void apply_common(Qos& q, const Settings& s) {
+  apply_delivery(q, s);
   q.deadline().period = eprosima::fastrtps::c_TimeInfinite;
   q.lifespan().duration = eprosima::fastrtps::c_TimeInfinite;
   q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
@@ -83,15 +91,7 @@ std::string_view to_string(QosProfile profile) {
 dds::TopicQos topic_qos(QosProfile profile) {
   const Settings s = settings(profile);
   dds::TopicQos q = dds::TOPIC_QOS_DEFAULT;
-  q.reliability().kind =
-      s.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
-  q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
-  q.history().kind = s.keep_all ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = s.depth;
-  q.resource_limits().max_samples = s.max_samples;
-  q.resource_limits().max_instances = 1;
-  q.resource_limits().max_samples_per_instance = s.max_samples;
-  q.resource_limits().allocated_samples = s.max_samples;
+  apply_delivery(q, s);
   return q;
 }
 

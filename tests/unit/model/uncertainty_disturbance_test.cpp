@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "fahv/config/yaml_reader.hpp"
 #include "fahv/model/disturbance.hpp"
 #include "fahv/model/uncertainty.hpp"
 #include "fahv/model/vehicle_model.hpp"

@@ -1,3 +1,4 @@
+#include "fahv/config/yaml_reader.hpp"
 #include "fahv/model/vehicle_params.hpp"
 
 #include <gtest/gtest.h>

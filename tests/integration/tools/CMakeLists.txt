@@ -1,0 +1,10 @@
+# The programs as a user runs them: exit codes, usage errors, fahv_config,
+# fahv_bag on a run folder, gains checked against the vehicle flown.
+fahv_add_gtest(test_programs SOURCES programs_test.cpp DEPS fahv::app LABEL integration TIMEOUT 120)
+add_dependencies(test_programs fahv_config_tool fahv_inprocess plant_node fahv_bag synthesis_tool)
+target_compile_definitions(test_programs PRIVATE
+  FAHV_CONFIG_TOOL="$<TARGET_FILE:fahv_config_tool>"
+  FAHV_INPROCESS="$<TARGET_FILE:fahv_inprocess>"
+  FAHV_PLANT_NODE="$<TARGET_FILE:plant_node>"
+  FAHV_BAG="$<TARGET_FILE:fahv_bag>"
+  FAHV_SYNTHESIS_TOOL="$<TARGET_FILE:synthesis_tool>")

@@ -1,0 +1,73 @@
+// Every program's command line: CLI11's outcomes become the project's exit
+// codes, and the domain defaults to ROS_DOMAIN_ID.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "fahv/app/command_line.hpp"
+#include "fahv/app/exit_codes.hpp"
+
+namespace fahv::app {
+namespace {
+
+std::optional<int> parse(CLI::App& app, std::vector<std::string> args) {
+  std::vector<char*> argv;
+  args.insert(args.begin(), "prog");
+  for (auto& a : args) argv.push_back(a.data());
+  return parse_command_line(app, static_cast<int>(argv.size()), argv.data());
+}
+
+TEST(AppExitCodes, TableIsUniqueAndHoldsTheDocumentedCodes) {
+  std::set<int> codes;
+  std::set<std::string_view> names;
+  for (const auto& c : kExitCodes) {
+    EXPECT_TRUE(codes.insert(c.code).second) << c.code;
+    EXPECT_TRUE(names.insert(c.name).second) << c.name;
+  }
+  EXPECT_EQ(kExitUsage, 2);
+  EXPECT_EQ(kExitInterrupted, 130);
+  for (int cli11 = 105; cli11 <= 109; ++cli11) EXPECT_EQ(codes.count(cli11), 0u) << cli11;
+}
+
+TEST(AppCommandLine, UsageErrorsExitTwoNotCli11Numbers) {
+  CLI::App app{"t", "prog"};
+  int n = 0;
+  app.add_option("--n", n)->check(CLI::Range(0, 3));
+  EXPECT_EQ(parse(app, {"--n", "7"}), std::optional<int>(kExitUsage));
+  CLI::App app2{"t", "prog"};
+  EXPECT_EQ(parse(app2, {"--unknown"}), std::optional<int>(kExitUsage));
+  CLI::App app3{"t", "prog"};
+  app3.add_option("--n", n);
+  EXPECT_EQ(parse(app3, {"--n", "2"}), std::nullopt);
+  EXPECT_EQ(n, 2);
+  CLI::App app4{"t", "prog"};
+  EXPECT_EQ(parse(app4, {"--help"}), std::optional<int>(kExitOk));
+}
+
+TEST(AppCommandLine, DomainDefaultsToRosDomainId) {
+  int domain = -1;
+  ::setenv("ROS_DOMAIN_ID", "42", 1);
+  CLI::App a{"t", "prog"};
+  add_domain_option(a, domain);
+  EXPECT_EQ(parse(a, {}), std::nullopt);
+  EXPECT_EQ(domain, 42);
+  CLI::App b{"t", "prog"};
+  add_domain_option(b, domain);
+  EXPECT_EQ(parse(b, {"--domain", "7"}), std::nullopt);
+  EXPECT_EQ(domain, 7);  // --domain wins over the variable
+  ::setenv("ROS_DOMAIN_ID", "300", 1);
+  CLI::App c{"t", "prog"};
+  add_domain_option(c, domain);
+  EXPECT_EQ(parse(c, {}), std::optional<int>(kExitUsage));
+  ::unsetenv("ROS_DOMAIN_ID");
+  CLI::App d{"t", "prog"};
+  add_domain_option(d, domain);
+  EXPECT_EQ(parse(d, {}), std::nullopt);
+  EXPECT_EQ(domain, 0);
+}
+
+}  // namespace
+}  // namespace fahv::app
