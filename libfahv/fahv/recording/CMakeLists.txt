@@ -1,5 +1,6 @@
 # recording: MCAP (ros2 profile) writer and reader, the ros2msg schema builder and
-# parser, and the CDR decoder that fahv_bag uses to export CSV. No Fast DDS here.
+# parser, the CDR decoder that fahv_bag uses to export CSV and the single-field
+# readers the recorder uses (stamp, PlantState.status). No Fast DDS here.
 fahv_add_module(recording
   SOURCES
     crc32.cpp
@@ -9,7 +10,8 @@ fahv_add_module(recording
     msg_schema.cpp
     msg_definition.cpp
     cdr_decoder.cpp
-  DEPS PkgConfig::ZSTD PkgConfig::LZ4 fahv::config)
+    cdr_fields.cpp
+  DEPS PkgConfig::ZSTD PkgConfig::LZ4)
 # The repository's idl/ folder (three levels up from this module).
 get_filename_component(fahv_idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../../idl ABSOLUTE)
 target_compile_definitions(fahv_recording PRIVATE FAHV_IDL_DIR="${fahv_idl_dir}")
