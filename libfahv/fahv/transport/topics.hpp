@@ -4,6 +4,7 @@
 // Header-only, no Fast DDS dependency.
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace fahv::transport {
@@ -100,6 +101,22 @@ constexpr std::optional<TopicInfo> find_topic(std::string_view name) {
     if (f.batch.dds_name == name || f.batch.ros_name == name) return f.batch;
   }
   return std::nullopt;
+}
+
+// The DDS name of a topic given by its ROS name ("/fahv/x" or "fahv/x" ->
+// "rt/fahv/x", ROS 2's "rt" prefix for topics); a DDS name is returned
+// unchanged. For any topic, not only those of the table above.
+inline std::string dds_name_of(std::string_view name) {
+  if (name.starts_with("rt/")) return std::string(name);
+  if (name.starts_with('/')) return "rt" + std::string(name);
+  return "rt/" + std::string(name);
+}
+
+// The ROS name of a DDS topic name ("rt/fahv/x" -> "/fahv/x"); a name without
+// the "rt/" prefix is returned unchanged.
+inline std::string ros_name_of(std::string_view dds_name) {
+  if (dds_name.starts_with("rt/")) return std::string(dds_name.substr(2));
+  return std::string(dds_name);
 }
 
 }  // namespace fahv::transport

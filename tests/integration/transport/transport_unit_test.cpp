@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "fahv/transport/batch_codec.hpp"
 #include "fahv/lockstep/message_conversion.hpp"
+#include "fahv/transport/batch_codec.hpp"
 #include "fahv/transport/transport.hpp"
 
 using namespace fahv::transport;
@@ -45,6 +45,20 @@ TEST(TransportTopics, BatchFeedsAreHiddenAndCarryTheirPerStepTopic) {
             topic::plant_state_batch.dds_type);
   EXPECT_EQ(fahv_msgs::msg::ReferenceBatchPubSubType().getName(), topic::reference_batch.dds_type);
   EXPECT_EQ(fahv_msgs::msg::ControlBatchPubSubType().getName(), topic::control_batch.dds_type);
+}
+
+TEST(TransportTopics, NameMappingOfAnyTopicAgreesWithTheTable) {
+  for (const TopicInfo& t : std::vector<TopicInfo>{
+           topic::plant_state, topic::reference, topic::control, topic::clock,
+           topic::plant_state_batch, topic::control_batch, topic::reference_batch}) {
+    EXPECT_EQ(dds_name_of(t.ros_name), t.dds_name);
+    EXPECT_EQ(dds_name_of(t.dds_name), t.dds_name);
+    EXPECT_EQ(ros_name_of(t.dds_name), t.ros_name);
+  }
+  EXPECT_EQ(dds_name_of("/extra/topic"), "rt/extra/topic");
+  EXPECT_EQ(dds_name_of("extra"), "rt/extra");
+  EXPECT_EQ(ros_name_of("rt/extra"), "/extra");
+  EXPECT_EQ(ros_name_of("plain_dds_name"), "plain_dds_name");
 }
 
 TEST(TransportBatches, SplitGivesEachSampleAsItsOwnWriterSerializesIt) {
