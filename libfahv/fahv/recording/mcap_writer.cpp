@@ -59,10 +59,13 @@ McapWriter::McapWriter(std::filesystem::path path, McapWriterOptions options)
   if (options_.chunk_size == 0) options_.chunk_size = 1;
   int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (options_.overwrite ? O_TRUNC : O_EXCL);
   fd_ = ::open(path_.c_str(), flags, 0644);
-  if (fd_ < 0)
-    throw McapError("Cannot create the MCAP file '" + path_.string() +
-                    "': " + std::strerror(errno) +
-                    (errno == EEXIST ? " (set McapWriterOptions::overwrite to replace it)." : "."));
+  if (fd_ < 0) {
+    const int err = errno;
+    throw McapError(
+        "Cannot create the MCAP file '" + path_.string() + "': " + std::strerror(err) +
+            (err == EEXIST ? " (set McapWriterOptions::overwrite to replace it)." : "."),
+        std::error_code(err, std::generic_category()));
+  }
   out_.clear();
   ByteWriter w(out_);
   w.bytes(kMcapMagic, sizeof kMcapMagic);
@@ -109,8 +112,9 @@ void McapWriter::write_out(const std::vector<std::byte>& bytes, const char* what
         ::lseek(fd_, static_cast<off_t>(offset_), SEEK_SET);
       }
       throw McapError("Cannot write " + std::string(what) + " (" + std::to_string(bytes.size()) +
-                      " bytes at offset " + std::to_string(offset_) + ") to the MCAP file '" +
-                      path_.string() + "': " + std::strerror(err) + ".");
+                          " bytes at offset " + std::to_string(offset_) + ") to the MCAP file '" +
+                          path_.string() + "': " + std::strerror(err) + ".",
+                      std::error_code(err, std::generic_category()));
     }
     done += static_cast<std::size_t>(n);
   }

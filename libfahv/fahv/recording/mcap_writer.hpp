@@ -20,6 +20,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "fahv/recording/compression.hpp"
@@ -30,6 +31,14 @@ namespace fahv::recording {
 class McapError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  McapError(const std::string& what, std::error_code code)
+      : std::runtime_error(what), code_(code) {}
+  /// The system error behind it (creating or writing the file); empty for a
+  /// format or usage error. Lets a program tell a bad path from a failing disk.
+  std::error_code code() const { return code_; }
+
+ private:
+  std::error_code code_;
 };
 
 struct McapWriterOptions {

@@ -20,9 +20,11 @@
 #include "../../integration/recording/mini_json.hpp"
 #include "../../integration/recording/npm_check.hpp"
 #include "child_process.hpp"
+#include "fahv/app/exit_codes.hpp"
+#include "fahv/recording/cdr_fields.hpp"
 #include "fahv/recording/mcap_reader.hpp"
+#include "fahv/recording/msg_schema.hpp"
 #include "fahv/transport/topics.hpp"
-#include "fahv_msgs/msg/PlantStatePubSubTypes.h"
 
 namespace {
 
@@ -183,21 +185,6 @@ std::map<std::string, std::uint64_t> counted_by_scan(const McapReader& r) {
   return out;
 }
 
-// PlantState.status is where recorder_node looks for it (kPlantStatusOffset = 128).
-TEST(RecorderLayout, PlantStateStatusOffsetMatchesTheGeneratedSerializer) {
-  fahv_msgs::msg::PlantState s;
-  s.stamp().sec(7);
-  s.stamp().nanosec(9);
-  s.status(2);
-  fahv_msgs::msg::PlantStatePubSubType type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
-  ASSERT_TRUE(type.serialize(&s, &payload));
-  ASSERT_EQ(payload.length, 4U + 129U);
-  EXPECT_EQ(payload.data[4 + 128], 2);
-  EXPECT_EQ(payload.data[4 + 0], 7);
-  EXPECT_EQ(payload.data[4 + 4], 9);
-}
-
 TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
   require_npm_reader();
   const double horizon = 3.0;
@@ -239,6 +226,10 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
 
   // Decoded state values equal the trace's (both exact: %.17g round-trips).
   const std::size_t ct = trace.col("t"), ch = trace.col("x.h"), cv = trace.col("x.V");
+  // Where recorder_node looks for the final state (tests/unit/recording checks
+  // it against the generated serializer).
+  const std::size_t status_at =
+      fahv::recording::plant_state_status_offset(fahv::recording::default_idl_dir());
   std::uint64_t states = 0;
   std::uint8_t last_status = 0;
   reader.for_each_message([&](const MessageView& m) {
@@ -253,7 +244,7 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
     const auto sec = cdr_at<std::int32_t>(m.data, 0);
     const auto nsec = cdr_at<std::uint32_t>(m.data, 4);
     EXPECT_EQ(m.log_time, static_cast<std::uint64_t>(sec) * 1000000000ULL + nsec);
-    last_status = cdr_at<std::uint8_t>(m.data, 128);
+    last_status = cdr_at<std::uint8_t>(m.data, status_at);
     ++states;
   });
   EXPECT_EQ(states, n + 1);
@@ -306,7 +297,8 @@ TEST(RecorderE2E, KilledPlantMidRunRecorderFinalizesWithinThreeSeconds) {
   const auto rc = recorder.wait_for(3500ms);
   ASSERT_TRUE(rc.has_value()) << "recorder_node did not finalize after the plant was killed\n"
                               << run.logs();
-  EXPECT_EQ(*rc, 3) << "exit code 3: a lockstep peer was lost\n" << run.logs();
+  EXPECT_EQ(*rc, fahv::app::kExitPeerLost) << "kExitPeerLost: a lockstep peer was lost\n"
+                                           << run.logs();
   const McapReader reader(run.mcap());
   EXPECT_EQ(reader.summary().source, SummarySource::summary) << reader.summary().recovery_reason;
   const auto counts = counts_by_topic(reader);

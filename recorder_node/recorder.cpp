@@ -1,0 +1,255 @@
+#include "recorder.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <thread>
+#include <utility>
+
+#include "fahv/app/exit_codes.hpp"
+#include "fahv/recording/cdr_fields.hpp"
+#include "fahv/recording/msg_schema.hpp"
+#include "fahv/transport/batch_codec.hpp"
+#include "fahv/transport/qos.hpp"
+#include "fahv/transport/signals.hpp"
+
+namespace fahv::recorder_node {
+namespace {
+
+namespace tr = fahv::transport;
+namespace rec = fahv::recording;
+
+// The main thread drains the queue every kDrainPeriod: one wake-up per period
+// instead of one per sample keeps the recorder's CPU share small next to the
+// lockstep nodes.
+constexpr auto kDrainPeriod = std::chrono::milliseconds(50);
+
+template <typename Duration>
+Duration seconds(double s) {
+  return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(s));
+}
+
+}  // namespace
+
+Recorder::Recorder(const RecorderOptions& options)
+    : writer_(options.out, options.mcap),
+      participant_(options.domain, std::string(tr::node::recorder)),
+      discovery_(participant_),
+      // Where the run's final state shows; the offset follows the .msg, so a
+      // changed PlantState layout cannot silently break the end detection.
+      plant_status_offset_(rec::plant_state_status_offset(rec::default_idl_dir())),
+      grace_(seconds<Clock::duration>(options.grace_s)),
+      flush_period_(seconds<Clock::duration>(options.flush_period_s)) {
+  participant_.set_peer_callback([this](const tr::PeerEvent& e) {
+    if (e.kind == tr::PeerEvent::Kind::dropped && is_lockstep_node(e.name)) {
+      std::lock_guard lock(peer_mutex_);
+      dropped_.insert(e.name);
+    }
+  });
+  streams_.reserve(16);  // readers hold their index, never a pointer
+  // State, reference and control come from their batch feeds (same samples,
+  // one message per 64 steps: recording costs the loop a send per batch, not
+  // per step); each sample is recorded on the per-step channel.
+  for (const tr::TopicInfo& t : tr::topic::all) {
+    add_stream(std::string(t.dds_name), std::string(t.dds_type), t.qos, true,
+               std::string(t.ros_type), tr::topic::batch_feed_of(t));
+  }
+}
+
+Recorder::~Recorder() {
+  participant_.set_peer_callback(nullptr);
+}
+
+void Recorder::add_topic_argument(const std::string& arg) {
+  const auto eq = arg.find('=');
+  const std::string dds = tr::dds_name_of(arg.substr(0, eq));
+  if (tr::find_topic(dds)) return;  // recorded anyway
+  for (const auto& s : streams_) {
+    if (s.dds_topic == dds) return;
+  }
+  if (eq != std::string::npos) {
+    const std::string type = tr::dds_type_from_ros(arg.substr(eq + 1));
+    add_stream(dds, type, tr::QosProfile::lockstep, false, tr::ros_type_from_dds(type));
+  } else {
+    pending_.push_back({dds});
+    std::fprintf(stderr, "recorder_node: waiting for a writer of %s to learn its type.\n",
+                 dds.c_str());
+  }
+}
+
+int Recorder::run() {
+  std::fprintf(stderr, "recorder_node: recording %zu topic(s) on DDS domain %d to %s.\n",
+               streams_.size(), participant_.domain_id(), writer_.path().c_str());
+  std::deque<Item> batch;
+  auto last_flush = Clock::now();
+  auto last_data = Clock::now();
+  bool any_data = false;
+  int exit_code = app::kExitOk;
+  std::string reason;
+  for (;;) {
+    std::this_thread::sleep_for(kDrainPeriod);
+    queue_.take_all(batch);
+    const auto now = Clock::now();
+    if (!batch.empty()) {
+      last_data = now;
+      any_data = true;
+    }
+    for (Item& item : batch) write(item);
+    batch.clear();
+    if (now - last_flush >= flush_period_) {
+      writer_.flush_chunk();
+      last_flush = now;
+    }
+    resolve_pending();
+    if (auto why = end_reason(now, last_data, any_data, exit_code)) {
+      reason = std::move(*why);
+      break;
+    }
+  }
+  // Readers first (no more callbacks), then everything still queued.
+  for (auto& s : streams_) s.reader.reset();
+  queue_.take_all(batch);
+  for (Item& item : batch) write(item);
+  writer_.close();
+  std::string counts;
+  for (const auto& s : streams_) {
+    counts += (counts.empty() ? "" : ", ") + s.ros_topic + " " + std::to_string(s.count);
+  }
+  std::fprintf(stderr, "recorder_node: %s; wrote %s (%s).\n", reason.c_str(),
+               writer_.path().c_str(), counts.c_str());
+  return exit_code;
+}
+
+// Why the run is over, if it is; sets exit_code when that is a failure.
+std::optional<std::string> Recorder::end_reason(Clock::time_point now, Clock::time_point last_data,
+                                                bool any_data, int& exit_code) const {
+  if (tr::stop_requested()) return "stop signal";
+  if (final_seen_) {
+    if (all_writers_gone()) return "the plant's final state was recorded and every writer left";
+    if (now - last_data >= grace_)
+      return "the plant's final state was recorded and no data came for the grace period";
+    return std::nullopt;
+  }
+  if (auto dropped = first_dropped()) {
+    exit_code = app::kExitPeerLost;
+    return "lockstep peer " + *dropped + " was lost (participant dropped) before the final state";
+  }
+  if (any_data && now - last_data >= grace_ && any_lockstep_peer_lost()) {
+    exit_code = app::kExitPeerLost;
+    return "a lockstep peer left before the final state and no data came for the grace period";
+  }
+  return std::nullopt;
+}
+
+bool Recorder::is_lockstep_node(const std::string& name) {
+  return name == tr::node::plant || name == tr::node::reference || name == tr::node::controller;
+}
+
+std::uint16_t Recorder::schema_for(const std::string& ros_type) {
+  if (auto it = schemas_.find(ros_type); it != schemas_.end()) return it->second;
+  std::uint16_t id = 0;
+  try {
+    id = writer_.add_schema(ros_type, "ros2msg",
+                            rec::build_ros2msg_schema(rec::default_idl_dir(), ros_type));
+  } catch (const rec::McapError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // No .msg for this type: a schema without definition (encoding "" as the
+    // MCAP spec says for "no schema available").
+    std::fprintf(stderr,
+                 "recorder_node: no message definition for %s (%s): recording it without one.\n",
+                 ros_type.c_str(), e.what());
+    id = writer_.add_schema(ros_type, "", "");
+  }
+  schemas_.emplace(ros_type, id);
+  return id;
+}
+
+// A channel for topic `dds`; its reader subscribes to `dds`, or to `batch`
+// (whose samples are unpacked onto this channel).
+void Recorder::add_stream(const std::string& dds, const std::string& type, tr::QosProfile profile,
+                          bool fahvsim, const std::string& ros_type,
+                          std::optional<tr::TopicInfo> batch) {
+  Stream s;
+  if (batch) s.batch_type = std::string(batch->dds_type);
+  s.dds_topic = dds;
+  s.ros_topic = tr::ros_name_of(dds);
+  s.type_name = type;
+  s.profile = profile;
+  s.fahvsim = fahvsim;
+  s.plant_state = dds == tr::topic::plant_state.dds_name;
+  s.clock = dds == tr::topic::clock.dds_name;
+  s.channel =
+      writer_.add_channel(schema_for(ros_type), s.ros_topic, "cdr",
+                          {{"offered_qos_profiles", tr::offered_qos_profiles_yaml(profile)}});
+  const std::size_t index = streams_.size();
+  streams_.push_back(std::move(s));
+  SampleQueue* q = &queue_;
+  streams_.back().reader = std::make_unique<tr::RawReader>(
+      participant_,
+      batch ? tr::RawReaderOptions{std::string(batch->dds_name), std::string(batch->dds_type),
+                                   batch->qos, true}
+            : tr::RawReaderOptions{dds, type, profile, true},
+      [q, index](tr::RawSample&& sample) {
+        q->push(Item{index, std::move(sample)});
+      });
+}
+
+void Recorder::resolve_pending() {
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (auto w = discovery_.find(it->dds_topic)) {
+      std::fprintf(stderr, "recorder_node: %s has type %s: recording it.\n", w->dds_topic.c_str(),
+                   w->type_name.c_str());
+      add_stream(w->dds_topic, w->type_name,
+                 w->reliable ? tr::QosProfile::lockstep : tr::QosProfile::best_effort, false,
+                 tr::ros_type_from_dds(w->type_name));
+      it = pending_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+void Recorder::write(Item& item) {
+  Stream& s = streams_[item.stream];
+  if (s.batch_type.empty()) {
+    write_one(s, item.sample.data, item.sample.reception_ns);
+    return;
+  }
+  for (const auto& one : tr::split_batch(s.batch_type, item.sample.data))
+    write_one(s, one, item.sample.reception_ns);
+}
+
+void Recorder::write_one(Stream& s, const std::vector<std::byte>& d, std::int64_t reception_ns) {
+  // Log time: the sample's own stamp, else the last /clock, else reception time.
+  std::optional<std::uint64_t> t;
+  if (s.fahvsim) t = rec::leading_stamp_ns(d);
+  if (t && s.clock) last_clock_ns_ = *t;
+  if (!t && last_clock_ns_) t = last_clock_ns_;
+  const std::uint64_t time =
+      t.value_or(static_cast<std::uint64_t>(std::max<std::int64_t>(0, reception_ns)));
+  writer_.write(s.channel, ++s.sequence, time, time, d);
+  ++s.count;
+  if (s.plant_state && rec::uint8_at(d, plant_status_offset_).value_or(0) != 0) final_seen_ = true;
+}
+
+bool Recorder::all_writers_gone() const {
+  return std::all_of(streams_.begin(), streams_.end(), [](const Stream& s) {
+    return !s.fahvsim || s.reader == nullptr || s.reader->matched_count() == 0;
+  });
+}
+
+std::optional<std::string> Recorder::first_dropped() const {
+  std::lock_guard lock(peer_mutex_);
+  if (dropped_.empty()) return std::nullopt;
+  return *dropped_.begin();
+}
+
+bool Recorder::any_lockstep_peer_lost() const {
+  const auto lost = participant_.lost_peers();
+  return std::any_of(lost.begin(), lost.end(),
+                     [](const std::string& n) { return is_lockstep_node(n); });
+}
+
+}  // namespace fahv::recorder_node

@@ -1,0 +1,100 @@
+// The recorder: one MCAP channel per topic, fed from Fast DDS readers through
+// a SampleQueue, and the decision when a run is over (see main.cpp).
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "fahv/recording/mcap_writer.hpp"
+#include "fahv/transport/participant.hpp"
+#include "fahv/transport/raw_reader.hpp"
+#include "fahv/transport/topics.hpp"
+#include "sample_queue.hpp"
+
+namespace fahv::recorder_node {
+
+struct RecorderOptions {
+  int domain = 0;
+  std::string out;  // the MCAP file
+  recording::McapWriterOptions mcap;
+  double grace_s = 1.0;
+  double flush_period_s = 0.5;
+};
+
+class Recorder {
+ public:
+  /// Creates the file (throws recording::McapError with the errno when it
+  /// cannot), joins the domain and subscribes to every fahvsim topic.
+  explicit Recorder(const RecorderOptions& options);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  /// NAME or NAME=TYPE (TYPE as DDS "pkg::msg::dds_::T_" or ROS "pkg/msg/T").
+  void add_topic_argument(const std::string& arg);
+
+  /// Records until the run ends; finalizes the file. Returns the exit code
+  /// (kExitOk, or kExitPeerLost when a lockstep node was lost first).
+  int run();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  struct Stream {
+    std::string dds_topic;
+    std::string ros_topic;
+    std::string type_name;  // DDS type name
+    transport::QosProfile profile = transport::QosProfile::lockstep;
+    bool fahvsim = false;  // stamped fahvsim type (first field builtin_interfaces/Time)
+    bool plant_state = false;
+    bool clock = false;
+    std::string batch_type;  // non-empty: the reader gets batches of this DDS type
+    std::uint16_t channel = 0;
+    std::uint32_t sequence = 0;
+    std::uint64_t count = 0;
+    std::unique_ptr<transport::RawReader> reader;
+  };
+
+  struct PendingTopic {
+    std::string dds_topic;
+  };
+
+  static bool is_lockstep_node(const std::string& name);
+  std::uint16_t schema_for(const std::string& ros_type);
+  void add_stream(const std::string& dds, const std::string& type, transport::QosProfile profile,
+                  bool fahvsim, const std::string& ros_type,
+                  std::optional<transport::TopicInfo> batch = std::nullopt);
+  void resolve_pending();
+  void write(Item& item);
+  void write_one(Stream& s, const std::vector<std::byte>& d, std::int64_t reception_ns);
+  std::optional<std::string> end_reason(Clock::time_point now, Clock::time_point last_data,
+                                        bool any_data, int& exit_code) const;
+  bool all_writers_gone() const;
+  std::optional<std::string> first_dropped() const;
+  bool any_lockstep_peer_lost() const;
+
+  recording::McapWriter writer_;  // destroyed last: closes the file even after an exception
+  transport::Participant participant_;
+  transport::WriterDiscovery discovery_;
+  SampleQueue queue_;
+  std::vector<Stream> streams_;  // readers are destroyed before the queue
+  std::vector<PendingTopic> pending_;
+  std::map<std::string, std::uint16_t> schemas_;
+  std::size_t plant_status_offset_;  // PlantState.status in the CDR body, from the .msg
+  std::optional<std::uint64_t> last_clock_ns_;
+  bool final_seen_ = false;
+  Clock::duration grace_;
+  Clock::duration flush_period_;
+  mutable std::mutex peer_mutex_;
+  std::set<std::string> dropped_;
+};
+
+}  // namespace fahv::recorder_node
