@@ -15,44 +15,178 @@
 namespace fahv::recording {
 namespace {
 
-void put_schema(ByteWriter& w, const Schema& s) {
-  w.put<std::uint16_t>(s.id);
-  w.str(s.name);
-  w.str(s.encoding);
-  w.str(s.data);  // uint32 length-prefixed bytes
+// Every record is written as opcode, uint64 length, body: the length is
+// patched in from what the body wrote, so no record size is computed by hand.
+template <typename Body>
+void append_record(Bytes& out, Opcode op, Body&& body) {
+  ByteWriter w(out);
+  w.put<std::uint8_t>(static_cast<std::uint8_t>(op));
+  const std::size_t length_at = w.size();
+  w.put<std::uint64_t>(0);
+  body(w);
+  w.patch<std::uint64_t>(length_at, w.size() - length_at - sizeof(std::uint64_t));
 }
 
-void put_channel(ByteWriter& w, const Channel& c) {
-  w.put<std::uint16_t>(c.id);
-  w.put<std::uint16_t>(c.schema_id);
-  w.str(c.topic);
-  w.str(c.message_encoding);
-  std::uint32_t n = 0;
-  for (const auto& [k, v] : c.metadata) n += static_cast<std::uint32_t>(8 + k.size() + v.size());
-  w.put<std::uint32_t>(n);
-  for (const auto& [k, v] : c.metadata) {
-    w.str(k);
-    w.str(v);
+// A uint32 byte-length-prefixed field (MCAP maps and arrays), length patched in.
+template <typename Body>
+void put_prefixed(ByteWriter& w, Body&& body) {
+  const std::size_t length_at = w.size();
+  w.put<std::uint32_t>(0);
+  body();
+  w.patch<std::uint32_t>(length_at,
+                         static_cast<std::uint32_t>(w.size() - length_at - sizeof(std::uint32_t)));
+}
+
+void append_header(Bytes& out, const std::string& profile, const std::string& library) {
+  append_record(out, Opcode::header, [&](ByteWriter& w) {
+    w.str(profile);
+    w.str(library);
+  });
+}
+
+void append_schema(Bytes& out, const Schema& s) {
+  append_record(out, Opcode::schema, [&](ByteWriter& w) {
+    w.put<std::uint16_t>(s.id);
+    w.str(s.name);
+    w.str(s.encoding);
+    w.str(s.data);  // uint32 length-prefixed bytes
+  });
+}
+
+void append_channel(Bytes& out, const Channel& c) {
+  append_record(out, Opcode::channel, [&](ByteWriter& w) {
+    w.put<std::uint16_t>(c.id);
+    w.put<std::uint16_t>(c.schema_id);
+    w.str(c.topic);
+    w.str(c.message_encoding);
+    put_prefixed(w, [&] {
+      for (const auto& [k, v] : c.metadata) {
+        w.str(k);
+        w.str(v);
+      }
+    });
+  });
+}
+
+void append_message(Bytes& out, std::uint16_t channel_id, std::uint32_t sequence,
+                    std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
+                    std::span<const std::byte> data) {
+  append_record(out, Opcode::message, [&](ByteWriter& w) {
+    w.put<std::uint16_t>(channel_id);
+    w.put<std::uint32_t>(sequence);
+    w.put<std::uint64_t>(log_time_ns);
+    w.put<std::uint64_t>(publish_time_ns);
+    w.bytes(data.data(), data.size());
+  });
+}
+
+// The chunk's fields come from its index entry (times, sizes, compression).
+void append_chunk(Bytes& out, const ChunkIndex& ci, std::uint32_t uncompressed_crc,
+                  const Bytes& compressed) {
+  append_record(out, Opcode::chunk, [&](ByteWriter& w) {
+    w.put<std::uint64_t>(ci.message_start_time);
+    w.put<std::uint64_t>(ci.message_end_time);
+    w.put<std::uint64_t>(ci.uncompressed_size);
+    w.put<std::uint32_t>(uncompressed_crc);
+    w.str(ci.compression);
+    w.put<std::uint64_t>(compressed.size());
+    w.bytes(compressed.data(), compressed.size());
+  });
+}
+
+// entries: (log_time, offset) pairs, flattened.
+void append_message_index(Bytes& out, std::uint16_t channel,
+                          const std::vector<std::uint64_t>& entries) {
+  append_record(out, Opcode::message_index, [&](ByteWriter& w) {
+    w.put<std::uint16_t>(channel);
+    put_prefixed(w, [&] { w.bytes(entries.data(), entries.size() * sizeof(std::uint64_t)); });
+  });
+}
+
+void append_data_end(Bytes& out, std::uint32_t data_crc) {
+  append_record(out, Opcode::data_end, [&](ByteWriter& w) { w.put<std::uint32_t>(data_crc); });
+}
+
+void append_statistics(Bytes& out, const Statistics& s) {
+  append_record(out, Opcode::statistics, [&](ByteWriter& w) {
+    w.put<std::uint64_t>(s.message_count);
+    w.put<std::uint16_t>(s.schema_count);
+    w.put<std::uint32_t>(s.channel_count);
+    w.put<std::uint32_t>(s.attachment_count);
+    w.put<std::uint32_t>(s.metadata_count);
+    w.put<std::uint32_t>(s.chunk_count);
+    w.put<std::uint64_t>(s.message_start_time);
+    w.put<std::uint64_t>(s.message_end_time);
+    put_prefixed(w, [&] {
+      for (const auto& [id, n] : s.channel_message_counts) {
+        w.put<std::uint16_t>(id);
+        w.put<std::uint64_t>(n);
+      }
+    });
+  });
+}
+
+void append_chunk_index(Bytes& out, const ChunkIndex& ci) {
+  append_record(out, Opcode::chunk_index, [&](ByteWriter& w) {
+    w.put<std::uint64_t>(ci.message_start_time);
+    w.put<std::uint64_t>(ci.message_end_time);
+    w.put<std::uint64_t>(ci.chunk_start_offset);
+    w.put<std::uint64_t>(ci.chunk_length);
+    put_prefixed(w, [&] {
+      for (const auto& [id, off] : ci.message_index_offsets) {
+        w.put<std::uint16_t>(id);
+        w.put<std::uint64_t>(off);
+      }
+    });
+    w.put<std::uint64_t>(ci.message_index_length);
+    w.str(ci.compression);
+    w.put<std::uint64_t>(ci.compressed_size);
+    w.put<std::uint64_t>(ci.uncompressed_size);
+  });
+}
+
+// One group of same-opcode records in the summary section, for its SummaryOffset.
+struct SummaryGroup {
+  Opcode op;
+  std::uint64_t start;  // file offset
+  std::uint64_t length;
+};
+
+// Appends a group of records (written by `records`) unless `empty`; `base` is
+// the file offset of out[0].
+template <typename Records>
+void append_group(Bytes& out, std::uint64_t base, Opcode op, bool empty,
+                  std::vector<SummaryGroup>& groups, Records&& records) {
+  if (empty) return;
+  const std::uint64_t start = base + out.size();
+  records();
+  groups.push_back({op, start, base + out.size() - start});
+}
+
+void append_summary_offsets(Bytes& out, const std::vector<SummaryGroup>& groups) {
+  for (const SummaryGroup& g : groups) {
+    append_record(out, Opcode::summary_offset, [&](ByteWriter& w) {
+      w.put<std::uint8_t>(static_cast<std::uint8_t>(g.op));
+      w.put<std::uint64_t>(g.start);
+      w.put<std::uint64_t>(g.length);
+    });
   }
 }
 
-std::size_t schema_size(const Schema& s) {
-  return 2 + 12 + s.name.size() + s.encoding.size() + s.data.size();
-}
-std::size_t channel_size(const Channel& c) {
-  std::size_t n = 4 + 12 + c.topic.size() + c.message_encoding.size();
-  for (const auto& [k, v] : c.metadata) n += 8 + k.size() + v.size();
-  return n;
+// The footer's CRC covers the summary section from out[summary_at] up to and
+// including the footer's two offsets (MCAP spec), so it is patched in last.
+void append_footer(Bytes& out, std::uint64_t summary_start, std::uint64_t summary_offset_start,
+                   std::size_t summary_at) {
+  append_record(out, Opcode::footer, [&](ByteWriter& w) {
+    w.put<std::uint64_t>(summary_start);
+    w.put<std::uint64_t>(summary_offset_start);
+    w.put<std::uint32_t>(0);  // summary CRC, below
+  });
+  const std::size_t crc_at = out.size() - sizeof(std::uint32_t);
+  ByteWriter(out).patch<std::uint32_t>(crc_at, crc32(out.data() + summary_at, crc_at - summary_at));
 }
 
 }  // namespace
-
-void McapWriter::append_record_prefix(std::vector<std::byte>& out, Opcode op,
-                                      std::uint64_t length) {
-  ByteWriter w(out);
-  w.put<std::uint8_t>(static_cast<std::uint8_t>(op));
-  w.put<std::uint64_t>(length);
-}
 
 McapWriter::McapWriter(std::filesystem::path path, McapWriterOptions options)
     : path_(std::move(path)), options_(std::move(options)) {
@@ -67,11 +201,8 @@ McapWriter::McapWriter(std::filesystem::path path, McapWriterOptions options)
         std::error_code(err, std::generic_category()));
   }
   out_.clear();
-  ByteWriter w(out_);
-  w.bytes(kMcapMagic, sizeof kMcapMagic);
-  append_record_prefix(out_, Opcode::header, 8 + options_.profile.size() + options_.library.size());
-  w.str(options_.profile);
-  w.str(options_.library);
+  ByteWriter(out_).bytes(kMcapMagic, sizeof kMcapMagic);
+  append_header(out_, options_.profile, options_.library);
   try {
     write_out(out_, "the header");
   } catch (...) {
@@ -129,9 +260,7 @@ std::uint16_t McapWriter::add_schema(const std::string& name, const std::string&
     throw McapError("Too many schemas for the MCAP file '" + path_.string() + "'.");
   Schema s{static_cast<std::uint16_t>(schemas_.size() + 1), name, encoding, data};
   out_.clear();
-  append_record_prefix(out_, Opcode::schema, schema_size(s));
-  ByteWriter w(out_);
-  put_schema(w, s);
+  append_schema(out_, s);
   write_out(out_, "a schema record");
   schemas_.push_back(std::move(s));
   return schemas_.back().id;
@@ -149,9 +278,7 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
   Channel c{static_cast<std::uint16_t>(channels_.size() + 1), schema_id, topic, message_encoding,
             metadata};
   out_.clear();
-  append_record_prefix(out_, Opcode::channel, channel_size(c));
-  ByteWriter w(out_);
-  put_channel(w, c);
+  append_channel(out_, c);
   write_out(out_, "a channel record");
   channels_.push_back(std::move(c));
   stats_.channel_message_counts[channels_.back().id] = 0;
@@ -169,14 +296,7 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
     flush_chunk();
 
   const std::uint64_t offset = chunk_.size();
-  ByteWriter w(chunk_);
-  w.put<std::uint8_t>(static_cast<std::uint8_t>(Opcode::message));
-  w.put<std::uint64_t>(22 + data.size());
-  w.put<std::uint16_t>(channel_id);
-  w.put<std::uint32_t>(sequence);
-  w.put<std::uint64_t>(log_time_ns);
-  w.put<std::uint64_t>(publish_time_ns);
-  w.bytes(data.data(), data.size());
+  append_message(chunk_, channel_id, sequence, log_time_ns, publish_time_ns, data);
 
   auto& idx = chunk_index_[channel_id];
   idx.push_back(log_time_ns);
@@ -204,7 +324,6 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
 void McapWriter::flush_chunk() {
   require_open("flush a chunk");
   if (chunk_messages_ == 0) return;
-  const std::string_view comp = compression_name(options_.compression);
   const std::uint32_t crc = crc32(chunk_.data(), chunk_.size());
   compress(options_.compression, options_.compression_level, chunk_, scratch_);
 
@@ -212,30 +331,16 @@ void McapWriter::flush_chunk() {
   ci.message_start_time = chunk_start_;
   ci.message_end_time = chunk_end_;
   ci.chunk_start_offset = offset_;
-  ci.compression = std::string(comp);
+  ci.compression = std::string(compression_name(options_.compression));
   ci.compressed_size = scratch_.size();
   ci.uncompressed_size = chunk_.size();
 
   out_.clear();
-  const std::uint64_t content = 8 + 8 + 8 + 4 + 4 + comp.size() + 8 + scratch_.size();
-  append_record_prefix(out_, Opcode::chunk, content);
-  ByteWriter w(out_);
-  w.put<std::uint64_t>(chunk_start_);
-  w.put<std::uint64_t>(chunk_end_);
-  w.put<std::uint64_t>(chunk_.size());
-  w.put<std::uint32_t>(crc);
-  w.str(comp);
-  w.put<std::uint64_t>(scratch_.size());
-  w.bytes(scratch_.data(), scratch_.size());
+  append_chunk(out_, ci, crc, scratch_);
   ci.chunk_length = out_.size();
-
   for (const auto& [channel, entries] : chunk_index_) {
     ci.message_index_offsets[channel] = offset_ + out_.size();
-    const std::size_t array_bytes = entries.size() * 8;
-    append_record_prefix(out_, Opcode::message_index, 2 + 4 + array_bytes);
-    w.put<std::uint16_t>(channel);
-    w.put<std::uint32_t>(static_cast<std::uint32_t>(array_bytes));
-    w.bytes(entries.data(), array_bytes);
+    append_message_index(out_, channel, entries);
   }
   ci.message_index_length = out_.size() - ci.chunk_length;
 
@@ -248,6 +353,34 @@ void McapWriter::flush_chunk() {
   chunk_messages_ = 0;
 }
 
+// DataEnd, the summary section (one group per record kind), its SummaryOffset
+// records, the Footer and the closing magic, in one write.
+void McapWriter::write_summary_and_footer() {
+  out_.clear();
+  append_data_end(out_, data_crc_);
+  const std::uint64_t summary_start = offset_ + out_.size();
+  stats_.schema_count = static_cast<std::uint16_t>(schemas_.size());
+  stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
+  std::vector<SummaryGroup> groups;
+  append_group(out_, offset_, Opcode::schema, schemas_.empty(), groups, [&] {
+    for (const auto& s : schemas_) append_schema(out_, s);
+  });
+  append_group(out_, offset_, Opcode::channel, channels_.empty(), groups, [&] {
+    for (const auto& c : channels_) append_channel(out_, c);
+  });
+  append_group(out_, offset_, Opcode::statistics, false, groups,
+               [&] { append_statistics(out_, stats_); });
+  append_group(out_, offset_, Opcode::chunk_index, chunk_indexes_.empty(), groups, [&] {
+    for (const auto& ci : chunk_indexes_) append_chunk_index(out_, ci);
+  });
+  const std::uint64_t summary_offset_start = offset_ + out_.size();
+  append_summary_offsets(out_, groups);
+  append_footer(out_, summary_start, summary_offset_start,
+                static_cast<std::size_t>(summary_start - offset_));
+  ByteWriter(out_).bytes(kMcapMagic, sizeof kMcapMagic);
+  write_out(out_, "the summary and footer");
+}
+
 void McapWriter::close() {
   if (fd_ < 0) return;
   if (failed_) {
@@ -257,94 +390,7 @@ void McapWriter::close() {
   }
   try {
     flush_chunk();
-    out_.clear();
-    ByteWriter w(out_);
-    append_record_prefix(out_, Opcode::data_end, 4);
-    w.put<std::uint32_t>(data_crc_);
-
-    const std::uint64_t summary_start = offset_ + out_.size();
-    struct Group {
-      Opcode op;
-      std::uint64_t start;
-      std::uint64_t length;
-    };
-    std::vector<Group> groups;
-    auto begin_group = [&](Opcode op) { groups.push_back({op, offset_ + out_.size(), 0}); };
-    auto end_group = [&] { groups.back().length = offset_ + out_.size() - groups.back().start; };
-
-    if (!schemas_.empty()) {
-      begin_group(Opcode::schema);
-      for (const auto& s : schemas_) {
-        append_record_prefix(out_, Opcode::schema, schema_size(s));
-        put_schema(w, s);
-      }
-      end_group();
-    }
-    if (!channels_.empty()) {
-      begin_group(Opcode::channel);
-      for (const auto& c : channels_) {
-        append_record_prefix(out_, Opcode::channel, channel_size(c));
-        put_channel(w, c);
-      }
-      end_group();
-    }
-    stats_.schema_count = static_cast<std::uint16_t>(schemas_.size());
-    stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
-    begin_group(Opcode::statistics);
-    append_record_prefix(out_, Opcode::statistics,
-                         8 + 2 + 4 * 4 + 8 + 8 + 4 + 10 * stats_.channel_message_counts.size());
-    w.put<std::uint64_t>(stats_.message_count);
-    w.put<std::uint16_t>(stats_.schema_count);
-    w.put<std::uint32_t>(stats_.channel_count);
-    w.put<std::uint32_t>(stats_.attachment_count);
-    w.put<std::uint32_t>(stats_.metadata_count);
-    w.put<std::uint32_t>(stats_.chunk_count);
-    w.put<std::uint64_t>(stats_.message_start_time);
-    w.put<std::uint64_t>(stats_.message_end_time);
-    w.put<std::uint32_t>(static_cast<std::uint32_t>(10 * stats_.channel_message_counts.size()));
-    for (const auto& [id, n] : stats_.channel_message_counts) {
-      w.put<std::uint16_t>(id);
-      w.put<std::uint64_t>(n);
-    }
-    end_group();
-    if (!chunk_indexes_.empty()) {
-      begin_group(Opcode::chunk_index);
-      for (const auto& ci : chunk_indexes_) {
-        append_record_prefix(
-            out_, Opcode::chunk_index,
-            8 * 4 + 4 + 10 * ci.message_index_offsets.size() + 8 + 4 + ci.compression.size() + 16);
-        w.put<std::uint64_t>(ci.message_start_time);
-        w.put<std::uint64_t>(ci.message_end_time);
-        w.put<std::uint64_t>(ci.chunk_start_offset);
-        w.put<std::uint64_t>(ci.chunk_length);
-        w.put<std::uint32_t>(static_cast<std::uint32_t>(10 * ci.message_index_offsets.size()));
-        for (const auto& [id, off] : ci.message_index_offsets) {
-          w.put<std::uint16_t>(id);
-          w.put<std::uint64_t>(off);
-        }
-        w.put<std::uint64_t>(ci.message_index_length);
-        w.str(ci.compression);
-        w.put<std::uint64_t>(ci.compressed_size);
-        w.put<std::uint64_t>(ci.uncompressed_size);
-      }
-      end_group();
-    }
-    const std::uint64_t summary_offset_start = offset_ + out_.size();
-    for (const auto& g : groups) {
-      append_record_prefix(out_, Opcode::summary_offset, 17);
-      w.put<std::uint8_t>(static_cast<std::uint8_t>(g.op));
-      w.put<std::uint64_t>(g.start);
-      w.put<std::uint64_t>(g.length);
-    }
-    append_record_prefix(out_, Opcode::footer, 20);
-    w.put<std::uint64_t>(summary_start);
-    w.put<std::uint64_t>(summary_offset_start);
-    const std::size_t summary_begin_in_buf = summary_start - offset_;
-    const std::uint32_t summary_crc =
-        crc32(out_.data() + summary_begin_in_buf, out_.size() - summary_begin_in_buf);
-    w.put<std::uint32_t>(summary_crc);
-    w.bytes(kMcapMagic, sizeof kMcapMagic);
-    write_out(out_, "the summary and footer");
+    write_summary_and_footer();
   } catch (...) {
     ::close(fd_);
     fd_ = -1;

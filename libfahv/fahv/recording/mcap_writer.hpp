@@ -79,7 +79,7 @@ class McapWriter {
 
  private:
   void write_out(const std::vector<std::byte>& bytes, const char* what);
-  void append_record_prefix(std::vector<std::byte>& out, Opcode op, std::uint64_t length);
+  void write_summary_and_footer();
   void require_open(const char* what) const;
 
   std::filesystem::path path_;
