@@ -7,6 +7,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "fahv/recording/byte_io.hpp"
@@ -88,6 +90,103 @@ void count_message(Statistics& s, const MessageView& m) {
   ++s.message_count;
   ++s.channel_message_counts[m.channel_id];
 }
+
+// Calls f(opcode, body) for each record of a decompressed chunk, after checking
+// that every record's length stays inside the chunk (nothing is delivered from
+// a chunk whose framing is broken).
+template <typename F>
+void for_each_chunk_record(std::span<const std::byte> chunk, F&& f) {
+  for (std::size_t q = 0; q < chunk.size();) {
+    ByteReader cp(chunk.subspan(q));
+    cp.get<std::uint8_t>("opcode");
+    const auto clen = cp.get<std::uint64_t>("length");
+    if (clen > chunk.size() - q - kRecordPrefix)
+      throw std::runtime_error("a record runs past its chunk");
+    q += kRecordPrefix + clen;
+  }
+  for (std::size_t q = 0; q < chunk.size();) {
+    ByteReader cp(chunk.subspan(q));
+    const auto cop = static_cast<Opcode>(cp.get<std::uint8_t>("opcode"));
+    const auto clen = cp.get<std::uint64_t>("length");
+    f(cop, ByteReader(chunk.subspan(q + kRecordPrefix, clen)));
+    q += kRecordPrefix + clen;
+  }
+}
+
+// The data-section records, one handler per kind: builds the summary (when
+// asked) and hands messages to the caller's function.
+class RecordHandlers {
+ public:
+  RecordHandlers(McapSummary& summary, bool build_summary,
+                 const std::function<void(const MessageView&)>* f)
+      : s_(summary), build_summary_(build_summary), f_(f) {}
+
+  void header(ByteReader r) {
+    if (!build_summary_) return;
+    s_.profile = r.str("header.profile");
+    s_.library = r.str("header.library");
+  }
+
+  void schema(ByteReader r) {
+    if (!build_summary_) return;
+    Schema x = parse_schema(r);
+    s_.schemas[x.id] = x;
+  }
+
+  void channel(ByteReader r) {
+    if (!build_summary_) return;
+    Channel x = parse_channel(r);
+    s_.channels[x.id] = x;
+  }
+
+  void message(ByteReader r) {
+    const MessageView m = parse_message(r);
+    if (build_summary_) count_message(s_.statistics, m);
+    if (f_ != nullptr) (*f_)(m);
+  }
+
+  // Records that may stand alone or inside a chunk; others are skipped.
+  void inner(Opcode op, ByteReader r) {
+    switch (op) {
+      case Opcode::schema:
+        schema(r);
+        break;
+      case Opcode::channel:
+        channel(r);
+        break;
+      case Opcode::message:
+        message(r);
+        break;
+      default:
+        break;
+    }
+  }
+
+  // Throws (std::runtime_error, std::out_of_range) when the chunk is corrupt.
+  void chunk(ByteReader r) {
+    r.get<std::uint64_t>("chunk.message_start_time");
+    r.get<std::uint64_t>("chunk.message_end_time");
+    const auto usize = r.get<std::uint64_t>("chunk.uncompressed_size");
+    const auto ucrc = r.get<std::uint32_t>("chunk.uncompressed_crc");
+    const std::string comp = r.str("chunk.compression");
+    const auto csize = r.get<std::uint64_t>("chunk.records");
+    decompress(comp, r.take(csize, "chunk.records"), usize, chunk_);
+    if (ucrc != 0 && crc32(chunk_.data(), chunk_.size()) != ucrc)
+      throw std::runtime_error("chunk CRC mismatch");
+    for_each_chunk_record(chunk_,
+                          [this](Opcode op, ByteReader inner_record) { inner(op, inner_record); });
+    if (build_summary_) {
+      ++s_.statistics.chunk_count;
+      ++s_.chunk_compressions[comp];
+    }
+  }
+
+ private:
+  McapSummary& s_;
+  bool build_summary_;
+  const std::function<void(const MessageView&)>* f_;
+  std::vector<std::byte> chunk_;  // the decompressed chunk, reused
+};
 
 }  // namespace
 
@@ -241,33 +340,9 @@ bool McapReader::read_summary_section(std::string& why) {
 
 void McapReader::scan(bool build_summary, const std::function<void(const MessageView&)>* f) const {
   McapSummary& s = summary_;
-  std::vector<std::byte> chunk;
+  RecordHandlers handle(s, build_summary, f);
   std::uint64_t pos = sizeof kMcapMagic;
   std::string stop;
-  auto on_inner = [&](Opcode op, ByteReader r) {
-    switch (op) {
-      case Opcode::schema:
-        if (build_summary) {
-          Schema x = parse_schema(r);
-          s.schemas[x.id] = x;
-        }
-        break;
-      case Opcode::channel:
-        if (build_summary) {
-          Channel x = parse_channel(r);
-          s.channels[x.id] = x;
-        }
-        break;
-      case Opcode::message: {
-        const MessageView m = parse_message(r);
-        if (build_summary) count_message(s.statistics, m);
-        if (f != nullptr) (*f)(m);
-        break;
-      }
-      default:
-        break;
-    }
-  };
   while (pos < data_end_) {
     if (data_end_ - pos < kRecordPrefix) {
       stop = "the file ends inside a record prefix";
@@ -285,41 +360,11 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
       pos = data_end_;
       break;
     }
-    if (op == Opcode::header && build_summary) {
-      s.profile = r.str("header.profile");
-      s.library = r.str("header.library");
+    if (op == Opcode::header) {
+      handle.header(r);
     } else if (op == Opcode::chunk) {
       try {
-        r.get<std::uint64_t>("chunk.message_start_time");
-        r.get<std::uint64_t>("chunk.message_end_time");
-        const auto usize = r.get<std::uint64_t>("chunk.uncompressed_size");
-        const auto ucrc = r.get<std::uint32_t>("chunk.uncompressed_crc");
-        const std::string comp = r.str("chunk.compression");
-        const auto csize = r.get<std::uint64_t>("chunk.records");
-        decompress(comp, r.take(csize, "chunk.records"), usize, chunk);
-        if (ucrc != 0 && crc32(chunk.data(), chunk.size()) != ucrc)
-          throw std::runtime_error("chunk CRC mismatch");
-        // Validate the chunk's record framing before delivering anything from it.
-        for (std::size_t q = 0; q < chunk.size();) {
-          ByteReader cp(std::span<const std::byte>(chunk).subspan(q));
-          cp.get<std::uint8_t>("opcode");
-          const auto clen = cp.get<std::uint64_t>("length");
-          if (clen > chunk.size() - q - kRecordPrefix)
-            throw std::runtime_error("a record runs past its chunk");
-          q += kRecordPrefix + clen;
-        }
-        for (std::size_t q = 0; q < chunk.size();) {
-          ByteReader cp(std::span<const std::byte>(chunk).subspan(q));
-          const auto cop = static_cast<Opcode>(cp.get<std::uint8_t>("opcode"));
-          const auto clen = cp.get<std::uint64_t>("length");
-          on_inner(cop,
-                   ByteReader(std::span<const std::byte>(chunk).subspan(q + kRecordPrefix, clen)));
-          q += kRecordPrefix + clen;
-        }
-        if (build_summary) {
-          ++s.statistics.chunk_count;
-          ++s.chunk_compressions[comp];
-        }
+        handle.chunk(r);
       } catch (const std::exception& e) {
         if (s.source == SummarySource::summary) throw;
         stop = std::string("the chunk at offset ") + std::to_string(pos) + " is corrupt (" +
@@ -327,7 +372,7 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
         break;
       }
     } else {
-      on_inner(op, r);
+      handle.inner(op, r);
     }
     pos += kRecordPrefix + len;
   }
