@@ -3,8 +3,6 @@
 # processes over DDS). Each multi-process test gets its own DDS domain id.
 include(GoogleTest)
 
-set(FAHV_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
-
 # fahv_add_gtest(name SOURCES ... DEPS ... LABEL unit|integration|e2e [TIMEOUT s])
 function(fahv_add_gtest name)
   cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
@@ -18,7 +16,6 @@ function(fahv_add_gtest name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main fahv_warnings)
   target_compile_definitions(${name} PRIVATE
     FAHV_CONFIG_DIR="${FAHV_CONFIG_DIR}"
-    FAHV_TEST_DATA_DIR="${FAHV_TEST_DATA_DIR}"
     FAHV_BINARY_DIR="${CMAKE_BINARY_DIR}"
     FAHV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set(env "")

@@ -190,10 +190,6 @@ class Reader final : public Endpoint {
     queue_->samples.pop_front();
     return true;
   }
-  std::size_t queued() const {
-    std::lock_guard lock(queue_->mutex);
-    return queue_->samples.size();
-  }
 
  private:
   struct Queue {
