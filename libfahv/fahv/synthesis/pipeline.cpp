@@ -45,6 +45,106 @@ void record_trim_condition(std::map<std::string, std::string>& inputs, const Tri
   inputs["trim_gamma_rad"] = g17(t.gamma_rad);
 }
 
+// Where the gains came from: input files and their hashes, trim condition,
+// each solver's status (what check_fresh compares later).
+void record_provenance(const SynthesisOptions& o, SynthesisReport& rep) {
+  gains::Gains& g = rep.gains;
+  g.created_utc = utc_now();
+  g.inputs["vehicle_file"] = o.vehicle_file.string();
+  g.inputs["vehicle_sha256"] = gains::sha256_file(o.vehicle_file);
+  g.inputs["design_file"] = o.design_file.string();
+  g.inputs["design_sha256"] = gains::sha256_file(o.design_file);
+  g.inputs["vehicle_file_absolute"] = std::filesystem::weakly_canonical(o.vehicle_file).string();
+  g.inputs["design_file_absolute"] = std::filesystem::weakly_canonical(o.design_file).string();
+  record_trim_condition(g.inputs, rep.design.trim);
+  g.statuses["trim"] = rep.trim.ipopt_status;
+  g.statuses["lqr"] = "SB02OD INFO=" + std::to_string(rep.ref.lqr.info);
+  g.statuses["lmi"] = "CSDP status " + std::to_string(rep.lmi.csdp_status);
+  g.statuses["lmi_margin"] =
+      "bisection converged in " + std::to_string(rep.margin.sdp_solves) + " SDP solves";
+}
+
+// What compute_gains finds on the way that the checks report.
+struct SurfaceChecks {
+  double sb_rcond = 0.0;    // of S B
+  double p_min_phys = 0.0;  // min eig of the physical P
+};
+
+// The controller's matrices in physical units: P from the LMI, the sliding
+// surface S (Eq. 9) and the products the control law (Eq. 24-25) uses.
+// Throws when S B is singular or P is not positive definite.
+SurfaceChecks compute_gains(SynthesisReport& rep, double r) {
+  const DesignConfig& d = rep.design;
+  const model::State& Dx = d.state_scale;
+  gains::Gains& g = rep.gains;
+  g.x_trim = rep.trim.x;
+  g.u_trim = rep.trim.u;
+  g.state_scale = Dx;
+  g.input_scale = d.input_scale;
+  g.A = rep.sys.A;
+  g.B = rep.sys.B;
+  g.C = rep.sys.C;
+  g.M = rep.ref.M;
+  g.G = rep.ref.G;
+  g.Am = rep.ref.Am;
+  g.Bm = rep.ref.Bm;
+  const model::StateMatrix Dxm = Dx.asDiagonal();
+  const model::StateMatrix Dx_inv = Dx.cwiseInverse().asDiagonal();
+  g.P = Dxm * rep.lmi.P_bar * Dxm;  // P = Dx P_bar Dx
+  g.P = 0.5 * (g.P + g.P.transpose());
+  g.mu = rep.lmi.mu;
+  g.r = r;
+  g.r_margin = rep.margin.r_margin;
+  const model::StateMatrix P_bar_inv = rep.lmi.P_bar.inverse();
+  const model::StateMatrix P_inv = Dx_inv * P_bar_inv * Dx_inv;
+  g.S = rep.sys.B.transpose() * P_inv;  // S = B^T P^-1 (Eq. 9)
+  const gains::InputSquare SB = g.S * rep.sys.B;
+  const Eigen::FullPivLU<gains::InputSquare> sb_lu(SB);
+  if (!sb_lu.isInvertible() || sb_lu.rcond() < 1e-12)
+    throw std::runtime_error("S B is singular (rcond " + g17(sb_lu.rcond()) + ")");
+  g.SB_inv = sb_lu.inverse();
+  g.SB_inv_S_Am = g.SB_inv * g.S * g.Am;  // (SB)^-1 S Am (Eq. 24)
+  g.S_norm = Eigen::JacobiSVD<Eigen::MatrixXd>(g.S * Dxm).singularValues()(0);
+  g.q = d.q;
+  g.delta = d.delta;
+  const double p_min_phys =
+      Eigen::SelfAdjointEigenSolver<model::StateMatrix>(g.P).eigenvalues().minCoeff();
+  if (!(p_min_phys > 0.0)) throw std::runtime_error("P (physical) is not positive definite");
+  return {sb_lu.rcond(), p_min_phys};
+}
+
+// Every stage's a-posteriori figures, written into the gains file's checks.
+void record_checks(SynthesisReport& rep, const SurfaceChecks& surface) {
+  auto& c = rep.gains.checks;
+  c["trim_residual_scaled"] = rep.trim.residual_scaled;
+  c["trim_ipopt_residual_scaled"] = rep.trim.ipopt_residual_scaled;
+  c["trim_newton_steps"] = rep.trim.newton_steps;
+  c["table1_residual_scaled"] = rep.table1.residual_scaled;
+  c["table1_V_dot_ft_s2"] = rep.table1.x_dot(model::kV);
+  c["table1_Q_dot_rad_s2"] = rep.table1.x_dot(model::kQ);
+  c["ctrb_krylov_rank"] = rep.ctrb.krylov_rank;
+  c["ctrb_krylov_sigma_min_over_max"] =
+      rep.ctrb.krylov_singular_values.minCoeff() / rep.ctrb.krylov_singular_values.maxCoeff();
+  c["ctrb_pbh_min_all"] = rep.ctrb.pbh_min_all;
+  if (std::isfinite(rep.ctrb.pbh_min_unstable))
+    c["ctrb_pbh_min_unstable"] = rep.ctrb.pbh_min_unstable;
+  c["ctrb_num_unstable"] = rep.ctrb.num_unstable;
+  c["lqr_riccati_residual_rel"] = rep.ref.lqr.riccati_residual_rel;
+  c["lqr_rcond"] = rep.ref.lqr.rcond;
+  c["Am_max_real_eig"] = rep.ref.max_real_eig_Am;
+  c["matching_A_rel"] = rep.ref.matching_A_rel;
+  c["matching_B_rel"] = rep.ref.matching_B_rel;
+  c["dc_gain_error"] = rep.ref.dc_gain_error;
+  c["lmi_t"] = rep.lmi.t;
+  c["lmi_max_eig_X"] = rep.lmi.check.max_eig_X;
+  c["lmi_max_eig_schur"] = rep.lmi.check.max_eig_lmi;
+  c["lmi_min_eig_P_bar"] = rep.lmi.check.min_eig_P;
+  c["lmi_min_eig_P_physical"] = surface.p_min_phys;
+  c["lmi_r_infeasible"] = rep.margin.r_infeasible;
+  c["lmi_margin_max_eig_X"] = rep.margin.at_margin.check.max_eig_X;
+  c["SB_rcond"] = surface.sb_rcond;
+}
+
 template <typename F>
 auto stage(SynthesisReport& rep, const std::string& name, F&& f) {
   const auto t0 = Clock::now();
@@ -125,82 +225,9 @@ SynthesisReport run_synthesis(const SynthesisOptions& o) {
 
   // 5. Gains (Eq. 9, 24-25), physical units.
   stage(rep, "gains", [&] {
-    gains::Gains& g = rep.gains;
-    g.created_utc = utc_now();
-    g.inputs["vehicle_file"] = o.vehicle_file.string();
-    g.inputs["vehicle_sha256"] = gains::sha256_file(o.vehicle_file);
-    g.inputs["design_file"] = o.design_file.string();
-    g.inputs["design_sha256"] = gains::sha256_file(o.design_file);
-    g.inputs["vehicle_file_absolute"] = std::filesystem::weakly_canonical(o.vehicle_file).string();
-    g.inputs["design_file_absolute"] = std::filesystem::weakly_canonical(o.design_file).string();
-    record_trim_condition(g.inputs, d.trim);
-    g.statuses["trim"] = rep.trim.ipopt_status;
-    g.statuses["lqr"] = "SB02OD INFO=" + std::to_string(rep.ref.lqr.info);
-    g.statuses["lmi"] = "CSDP status " + std::to_string(rep.lmi.csdp_status);
-    g.statuses["lmi_margin"] =
-        "bisection converged in " + std::to_string(rep.margin.sdp_solves) + " SDP solves";
-    g.x_trim = rep.trim.x;
-    g.u_trim = rep.trim.u;
-    g.state_scale = Dx;
-    g.input_scale = Du;
-    g.A = rep.sys.A;
-    g.B = rep.sys.B;
-    g.C = rep.sys.C;
-    g.M = rep.ref.M;
-    g.G = rep.ref.G;
-    g.Am = rep.ref.Am;
-    g.Bm = rep.ref.Bm;
-    const model::StateMatrix Dxm = Dx.asDiagonal();
-    const model::StateMatrix Dx_inv = Dx.cwiseInverse().asDiagonal();
-    g.P = Dxm * rep.lmi.P_bar * Dxm;  // P = Dx P_bar Dx
-    g.P = 0.5 * (g.P + g.P.transpose());
-    g.mu = rep.lmi.mu;
-    g.r = r;
-    g.r_margin = rep.margin.r_margin;
-    const model::StateMatrix P_bar_inv = rep.lmi.P_bar.inverse();
-    const model::StateMatrix P_inv = Dx_inv * P_bar_inv * Dx_inv;
-    g.S = rep.sys.B.transpose() * P_inv;  // S = B^T P^-1 (Eq. 9)
-    const gains::InputSquare SB = g.S * rep.sys.B;
-    const Eigen::FullPivLU<gains::InputSquare> sb_lu(SB);
-    if (!sb_lu.isInvertible() || sb_lu.rcond() < 1e-12)
-      throw std::runtime_error("S B is singular (rcond " + g17(sb_lu.rcond()) + ")");
-    g.SB_inv = sb_lu.inverse();
-    g.SB_inv_S_Am = g.SB_inv * g.S * g.Am;
-    g.S_norm = Eigen::JacobiSVD<Eigen::MatrixXd>(g.S * Dxm).singularValues()(0);
-    g.q = d.q;
-    g.delta = d.delta;
-    const double p_min_phys =
-        Eigen::SelfAdjointEigenSolver<model::StateMatrix>(g.P).eigenvalues().minCoeff();
-    if (!(p_min_phys > 0.0)) throw std::runtime_error("P (physical) is not positive definite");
-
-    auto& c = g.checks;
-    c["trim_residual_scaled"] = rep.trim.residual_scaled;
-    c["trim_ipopt_residual_scaled"] = rep.trim.ipopt_residual_scaled;
-    c["trim_newton_steps"] = rep.trim.newton_steps;
-    c["table1_residual_scaled"] = rep.table1.residual_scaled;
-    c["table1_V_dot_ft_s2"] = rep.table1.x_dot(model::kV);
-    c["table1_Q_dot_rad_s2"] = rep.table1.x_dot(model::kQ);
-    c["ctrb_krylov_rank"] = rep.ctrb.krylov_rank;
-    c["ctrb_krylov_sigma_min_over_max"] =
-        rep.ctrb.krylov_singular_values.minCoeff() / rep.ctrb.krylov_singular_values.maxCoeff();
-    c["ctrb_pbh_min_all"] = rep.ctrb.pbh_min_all;
-    if (std::isfinite(rep.ctrb.pbh_min_unstable))
-      c["ctrb_pbh_min_unstable"] = rep.ctrb.pbh_min_unstable;
-    c["ctrb_num_unstable"] = rep.ctrb.num_unstable;
-    c["lqr_riccati_residual_rel"] = rep.ref.lqr.riccati_residual_rel;
-    c["lqr_rcond"] = rep.ref.lqr.rcond;
-    c["Am_max_real_eig"] = rep.ref.max_real_eig_Am;
-    c["matching_A_rel"] = rep.ref.matching_A_rel;
-    c["matching_B_rel"] = rep.ref.matching_B_rel;
-    c["dc_gain_error"] = rep.ref.dc_gain_error;
-    c["lmi_t"] = rep.lmi.t;
-    c["lmi_max_eig_X"] = rep.lmi.check.max_eig_X;
-    c["lmi_max_eig_schur"] = rep.lmi.check.max_eig_lmi;
-    c["lmi_min_eig_P_bar"] = rep.lmi.check.min_eig_P;
-    c["lmi_min_eig_P_physical"] = p_min_phys;
-    c["lmi_r_infeasible"] = rep.margin.r_infeasible;
-    c["lmi_margin_max_eig_X"] = rep.margin.at_margin.check.max_eig_X;
-    c["SB_rcond"] = sb_lu.rcond();
+    record_provenance(o, rep);
+    const SurfaceChecks surface = compute_gains(rep, r);
+    record_checks(rep, surface);
   });
   rep.total_s = std::chrono::duration<double>(Clock::now() - t_start).count();
   return rep;
@@ -219,13 +246,11 @@ SynthesisReport synthesize_to_file(const SynthesisOptions& options,
   }
 }
 
-gains::Freshness check_fresh(const std::filesystem::path& gains_file,
-                             const SynthesisOptions& o) {
+gains::Freshness check_fresh(const std::filesystem::path& gains_file, const SynthesisOptions& o) {
   if (!std::filesystem::exists(gains_file)) return {false, gains_file.string() + " does not exist"};
   try {
-    std::map<std::string, std::string> now{
-        {"vehicle_sha256", gains::sha256_file(o.vehicle_file)},
-        {"design_sha256", gains::sha256_file(o.design_file)}};
+    std::map<std::string, std::string> now{{"vehicle_sha256", gains::sha256_file(o.vehicle_file)},
+                                           {"design_sha256", gains::sha256_file(o.design_file)}};
     record_trim_condition(now, effective_trim(load_design_config(o.design_file).trim, o));
     return gains::compare_inputs(gains::read_gains(gains_file), gains_file, now);
   } catch (const std::exception& e) {
