@@ -5,10 +5,13 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <mutex>
+#include <new>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -54,9 +57,97 @@ LmiMatrix lmi_matrix(const model::StateMatrix& Am, const Basis& Bt, const model:
   return F;
 }
 
-// A sparse block of one constraint matrix, upper triangle, 1-based (CSDP).
-sparseblock* make_block(int constraint, int blocknum, int blocksize, const Eigen::MatrixXd& M,
-                        bool diag) {
+// ---- owners of CSDP's C allocations ------------------------------------------
+// CSDP takes and returns plain C structures allocated with malloc/calloc and
+// frees them with free_mat() and free(); these owners do the same when they
+// go out of scope, whatever path the solve takes.
+
+template <typename T>
+T* csdp_calloc(std::size_t n) {
+  auto* p = static_cast<T*>(std::calloc(n, sizeof(T)));
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+
+struct SparseBlockFree {
+  void operator()(sparseblock* b) const {
+    std::free(b->entries);
+    std::free(b->iindices);
+    std::free(b->jindices);
+    std::free(b);
+  }
+};
+using SparseBlockPtr = std::unique_ptr<sparseblock, SparseBlockFree>;
+
+// A block matrix: C (built here) or X, Z (allocated by initsoln).
+class BlockMatrixOwner {
+ public:
+  BlockMatrixOwner() = default;
+  ~BlockMatrixOwner() {
+    if (m_.blocks != nullptr) free_mat(m_);
+  }
+  BlockMatrixOwner(const BlockMatrixOwner&) = delete;
+  BlockMatrixOwner& operator=(const BlockMatrixOwner&) = delete;
+  blockmatrix& get() { return m_; }
+
+ private:
+  blockmatrix m_{0, nullptr};
+};
+
+// A malloc'ed array of doubles, 1-based as CSDP indexes it: a (built here) or
+// y (allocated by initsoln, hence the address handed out).
+class DoubleArrayOwner {
+ public:
+  DoubleArrayOwner() = default;
+  explicit DoubleArrayOwner(std::size_t n) : p_(csdp_calloc<double>(n)) {}
+  ~DoubleArrayOwner() { std::free(p_); }
+  DoubleArrayOwner(const DoubleArrayOwner&) = delete;
+  DoubleArrayOwner& operator=(const DoubleArrayOwner&) = delete;
+  double* get() const { return p_; }
+  double** address() { return &p_; }
+
+ private:
+  double* p_ = nullptr;
+};
+
+// The constraint matrices A_1..A_k, each a linked list of sparse blocks.
+class ConstraintsOwner {
+ public:
+  explicit ConstraintsOwner(int k)
+      : k_(k), c_(csdp_calloc<constraintmatrix>(static_cast<std::size_t>(k) + 1)) {}
+  ~ConstraintsOwner() {
+    for (int i = 1; i <= k_; ++i) {
+      for (sparseblock* b = c_[i].blocks; b != nullptr;) {
+        sparseblock* next = b->next;
+        SparseBlockFree{}(b);
+        b = next;
+      }
+    }
+    std::free(c_);
+  }
+  ConstraintsOwner(const ConstraintsOwner&) = delete;
+  ConstraintsOwner& operator=(const ConstraintsOwner&) = delete;
+
+  // Takes the blocks of constraint i (null ones skipped), linked in the order
+  // given, which must be increasing block number (CSDP requires it).
+  void set(int i, std::array<SparseBlockPtr, 3> blocks) {
+    for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) {
+      if (!*it) continue;
+      (*it)->next = c_[i].blocks;
+      c_[i].blocks = it->release();
+    }
+  }
+  constraintmatrix* get() const { return c_; }
+
+ private:
+  int k_;
+  constraintmatrix* c_;
+};
+
+// A sparse block of one constraint matrix, upper triangle, 1-based (CSDP);
+// null when the block is all zero.
+SparseBlockPtr make_block(int constraint, int blocknum, int blocksize, const Eigen::MatrixXd& M,
+                          bool diag) {
   std::vector<int> is, js;
   std::vector<double> vs;
   for (int j = 0; j < M.cols(); ++j)
@@ -69,12 +160,12 @@ sparseblock* make_block(int constraint, int blocknum, int blocksize, const Eigen
       }
     }
   if (vs.empty()) return nullptr;
-  auto* b = static_cast<sparseblock*>(std::calloc(1, sizeof(sparseblock)));
+  SparseBlockPtr b(csdp_calloc<sparseblock>(1));
   const std::size_t ne = vs.size();
   b->numentries = static_cast<int>(ne);
-  b->entries = static_cast<double*>(std::malloc((ne + 1) * sizeof(double)));
-  b->iindices = static_cast<int*>(std::malloc((ne + 1) * sizeof(int)));
-  b->jindices = static_cast<int*>(std::malloc((ne + 1) * sizeof(int)));
+  b->entries = csdp_calloc<double>(ne + 1);
+  b->iindices = csdp_calloc<int>(ne + 1);
+  b->jindices = csdp_calloc<int>(ne + 1);
   for (std::size_t e = 0; e < ne; ++e) {
     b->entries[e + 1] = vs[e];
     b->iindices[e + 1] = is[e];
@@ -163,99 +254,128 @@ LmiCheck verify_lmi(const model::StateMatrix& Am, const model::InputMatrix& B_ba
   return c;
 }
 
+namespace {
+
+// Primal data of CSDP: max tr(C X) s.t. tr(A_i X) = a_i, X >= 0; its dual
+// min a^T y s.t. sum y_i A_i - C >= 0 is our problem with y = (P, mu, t).
+// Block 1: -F(P, mu) - t I >= 0 (16x16); block 2: P - t I >= 0 (9x9);
+// block 3 (diagonal 1x1): 1 - trace(P) - mu >= 0.
+constexpr int kNumBlocks = 3;
+constexpr int kSdpSize = kL + kN + 1;  // n of CSDP: the sum of the block sizes
+
+struct SdpProblem {
+  BlockMatrixOwner C;
+  DoubleArrayOwner a{kNumVars + 1};
+  ConstraintsOwner constraints{kNumVars};
+};
+
+// Blocks 1-3 of the constraint matrix A_v of variable v (1..kNumVars: the
+// entries of P's upper triangle, then mu, then t).
+std::array<Eigen::MatrixXd, kNumBlocks> constraint_blocks(int v, const model::StateMatrix& Am,
+                                                          const Basis& Bt, double r) {
+  Eigen::MatrixXd b1 = Eigen::MatrixXd::Zero(kL, kL), b2 = Eigen::MatrixXd::Zero(kN, kN),
+                  b3 = Eigen::MatrixXd::Zero(1, 1);
+  if (v <= kNumP) {
+    int j = 0, k = 0;
+    p_entry(v - 1, j, k);
+    model::StateMatrix E = model::StateMatrix::Zero();
+    E(j, k) = 1.0;
+    E(k, j) = 1.0;
+    b1 = -lmi_matrix(Am, Bt, E, 0.0, r);
+    b2 = E;
+    if (j == k) b3(0, 0) = -1.0;
+  } else if (v == kMuVar) {
+    b1 = -lmi_matrix(Am, Bt, model::StateMatrix::Zero(), 1.0, r);
+    b3(0, 0) = -1.0;
+  } else {  // t
+    b1 = -Eigen::MatrixXd::Identity(kL, kL);
+    b2 = -Eigen::MatrixXd::Identity(kN, kN);
+  }
+  return {b1, b2, b3};
+}
+
+void build_problem(const model::StateMatrix& Am, const Basis& Bt, double r, SdpProblem& prob) {
+  blockmatrix& C = prob.C.get();
+  C.blocks = csdp_calloc<blockrec>(kNumBlocks + 1);
+  C.nblocks = kNumBlocks;
+  C.blocks[1].blockcategory = MATRIX;
+  C.blocks[1].blocksize = kL;
+  C.blocks[1].data.mat = csdp_calloc<double>(kL * kL);
+  C.blocks[2].blockcategory = MATRIX;
+  C.blocks[2].blocksize = kN;
+  C.blocks[2].data.mat = csdp_calloc<double>(kN * kN);
+  C.blocks[3].blockcategory = DIAG;
+  C.blocks[3].blocksize = 1;
+  C.blocks[3].data.vec = csdp_calloc<double>(2);
+  C.blocks[3].data.vec[1] = -1.0;  // -C = +1 in the normalization row
+
+  prob.a.get()[kTVar] = -1.0;  // min -t
+  for (int v = 1; v <= kNumVars; ++v) {
+    const auto b = constraint_blocks(v, Am, Bt, r);
+    prob.constraints.set(v, {make_block(v, 1, kL, b[0], false), make_block(v, 2, kN, b[1], false),
+                             make_block(v, 3, 1, b[2], true)});
+  }
+}
+
+struct SdpResult {
+  int status = -1;  // easy_sdp's return code
+  model::StateMatrix P = model::StateMatrix::Zero();
+  double mu = 0.0;
+  double t = 0.0;
+};
+
+SdpResult solve_problem(SdpProblem& prob) {
+  BlockMatrixOwner X, Z;
+  DoubleArrayOwner y;
+  double pobj = 0.0, dobj = 0.0;
+  SdpResult res;
+  {
+    const std::lock_guard<std::mutex> lock(csdp_mutex());
+    const StdoutSilencer quiet;
+    initsoln(kSdpSize, kNumVars, prob.C.get(), prob.a.get(), prob.constraints.get(), &X.get(),
+             y.address(), &Z.get());
+    res.status = easy_sdp(kSdpSize, kNumVars, prob.C.get(), prob.a.get(), prob.constraints.get(),
+                          0.0, &X.get(), y.address(), &Z.get(), &pobj, &dobj);
+  }
+  for (int v = 1; v <= kNumP; ++v) {
+    int j = 0, k = 0;
+    p_entry(v - 1, j, k);
+    res.P(j, k) = res.P(k, j) = y.get()[v];
+  }
+  res.mu = y.get()[kMuVar];
+  res.t = y.get()[kTVar];
+  return res;
+}
+
+// Normalizes to lambda_min(P) = 1 (homogeneity of the LMI), verifies in
+// double precision and decides feasibility.
+void verify_solution(const model::StateMatrix& Am, const model::InputMatrix& B_bar, double r,
+                     SdpResult res, LmiSolution& sol) {
+  sol.csdp_status = res.status;
+  sol.t = res.t;
+  const double pmin =
+      Eigen::SelfAdjointEigenSolver<model::StateMatrix>(res.P).eigenvalues().minCoeff();
+  if (pmin > 0.0 && std::isfinite(pmin)) {
+    res.P /= pmin;
+    res.mu /= pmin;
+  }
+  sol.P_bar = res.P;
+  sol.mu = res.mu;
+  sol.check = verify_lmi(Am, B_bar, res.P, res.mu, r);
+  const bool status_ok = sol.csdp_status == 0 || sol.csdp_status == 3;
+  sol.feasible = status_ok && sol.t > sol.t_tolerance && sol.check.passed;
+}
+
+}  // namespace
+
 LmiSolution solve_lmi(const model::StateMatrix& Am, const model::InputMatrix& B_bar, double r,
                       double feasibility_tolerance) {
   LmiSolution sol;
   sol.r = r;
   sol.t_tolerance = feasibility_tolerance * std::min(1.0, 1.0 / (r * r));
-  const Basis Bt = null_basis(B_bar);
-
-  // Primal data of CSDP: max tr(C X) s.t. tr(A_i X) = a_i, X >= 0; its dual
-  // min a^T y s.t. sum y_i A_i - C >= 0 is our problem with y = (P, mu, t).
-  // Block 1: -F(P, mu) - t I >= 0 (16x16); block 2: P - t I >= 0 (9x9);
-  // block 3 (diagonal 1x1): 1 - trace(P) - mu >= 0.
-  const int nblocks = 3;
-  const int n_total = kL + kN + 1;
-  blockmatrix C;
-  C.nblocks = nblocks;
-  C.blocks = static_cast<blockrec*>(std::calloc(nblocks + 1, sizeof(blockrec)));
-  C.blocks[1].blockcategory = MATRIX;
-  C.blocks[1].blocksize = kL;
-  C.blocks[1].data.mat = static_cast<double*>(std::calloc(kL * kL, sizeof(double)));
-  C.blocks[2].blockcategory = MATRIX;
-  C.blocks[2].blocksize = kN;
-  C.blocks[2].data.mat = static_cast<double*>(std::calloc(kN * kN, sizeof(double)));
-  C.blocks[3].blockcategory = DIAG;
-  C.blocks[3].blocksize = 1;
-  C.blocks[3].data.vec = static_cast<double*>(std::calloc(2, sizeof(double)));
-  C.blocks[3].data.vec[1] = -1.0;  // -C = +1 in the normalization row
-
-  double* a = static_cast<double*>(std::calloc(kNumVars + 1, sizeof(double)));
-  a[kTVar] = -1.0;  // min -t
-  auto* constraints =
-      static_cast<constraintmatrix*>(std::calloc(kNumVars + 1, sizeof(constraintmatrix)));
-
-  for (int v = 1; v <= kNumVars; ++v) {
-    Eigen::MatrixXd b1 = Eigen::MatrixXd::Zero(kL, kL), b2 = Eigen::MatrixXd::Zero(kN, kN),
-                    b3 = Eigen::MatrixXd::Zero(1, 1);
-    if (v <= kNumP) {
-      int j = 0, k = 0;
-      p_entry(v - 1, j, k);
-      model::StateMatrix E = model::StateMatrix::Zero();
-      E(j, k) = 1.0;
-      E(k, j) = 1.0;
-      b1 = -lmi_matrix(Am, Bt, E, 0.0, r);
-      b2 = E;
-      if (j == k) b3(0, 0) = -1.0;
-    } else if (v == kMuVar) {
-      b1 = -lmi_matrix(Am, Bt, model::StateMatrix::Zero(), 1.0, r);
-      b3(0, 0) = -1.0;
-    } else {  // t
-      b1 = -Eigen::MatrixXd::Identity(kL, kL);
-      b2 = -Eigen::MatrixXd::Identity(kN, kN);
-    }
-    // Linked list in increasing block number.
-    sparseblock* blocks[3] = {make_block(v, 1, kL, b1, false), make_block(v, 2, kN, b2, false),
-                              make_block(v, 3, 1, b3, true)};
-    sparseblock* head = nullptr;
-    for (int bi = 2; bi >= 0; --bi)
-      if (blocks[bi]) {
-        blocks[bi]->next = head;
-        head = blocks[bi];
-      }
-    constraints[v].blocks = head;
-  }
-
-  blockmatrix X, Z;
-  double* y = nullptr;
-  double pobj = 0.0, dobj = 0.0;
-  {
-    const std::lock_guard<std::mutex> lock(csdp_mutex());
-    const StdoutSilencer quiet;
-    initsoln(n_total, kNumVars, C, a, constraints, &X, &y, &Z);
-    sol.csdp_status = easy_sdp(n_total, kNumVars, C, a, constraints, 0.0, &X, &y, &Z, &pobj, &dobj);
-  }
-  model::StateMatrix P = model::StateMatrix::Zero();
-  for (int v = 1; v <= kNumP; ++v) {
-    int j = 0, k = 0;
-    p_entry(v - 1, j, k);
-    P(j, k) = P(k, j) = y[v];
-  }
-  double mu = y[kMuVar];
-  sol.t = y[kTVar];
-  free_prob(n_total, kNumVars, C, a, constraints, X, y, Z);
-
-  // Normalize: lambda_min(P) = 1 (homogeneity of the LMI).
-  const double pmin = Eigen::SelfAdjointEigenSolver<model::StateMatrix>(P).eigenvalues().minCoeff();
-  if (pmin > 0.0 && std::isfinite(pmin)) {
-    P /= pmin;
-    mu /= pmin;
-  }
-  sol.P_bar = P;
-  sol.mu = mu;
-  sol.check = verify_lmi(Am, B_bar, P, mu, r);
-  const bool status_ok = sol.csdp_status == 0 || sol.csdp_status == 3;
-  sol.feasible = status_ok && sol.t > sol.t_tolerance && sol.check.passed;
+  SdpProblem prob;
+  build_problem(Am, null_basis(B_bar), r, prob);
+  verify_solution(Am, B_bar, r, solve_problem(prob), sol);
   return sol;
 }
 
