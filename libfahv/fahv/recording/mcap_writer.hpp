@@ -20,6 +20,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "fahv/recording/compression.hpp"
@@ -30,6 +31,14 @@ namespace fahv::recording {
 class McapError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  McapError(const std::string& what, std::error_code code)
+      : std::runtime_error(what), code_(code) {}
+  /// The system error behind it (creating or writing the file); empty for a
+  /// format or usage error. Lets a program tell a bad path from a failing disk.
+  std::error_code code() const { return code_; }
+
+ private:
+  std::error_code code_;
 };
 
 struct McapWriterOptions {
@@ -70,7 +79,7 @@ class McapWriter {
 
  private:
   void write_out(const std::vector<std::byte>& bytes, const char* what);
-  void append_record_prefix(std::vector<std::byte>& out, Opcode op, std::uint64_t length);
+  void write_summary_and_footer();
   void require_open(const char* what) const;
 
   std::filesystem::path path_;
