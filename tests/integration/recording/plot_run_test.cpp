@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "synthetic_run.hpp"
@@ -9,6 +10,11 @@
 
 namespace fahv::recording::testing {
 namespace {
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 std::string first_line(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -39,19 +45,67 @@ TEST(PlotRun, ExportThenPlotWritesEveryFigure) {
   EXPECT_TRUE(std::filesystem::exists(dir / "csv" / "clock.csv"));
 
   const std::string script = std::string(FAHV_SOURCE_DIR) + "/scripts/plot_run.sh";
-  const auto plot = run_command(quote(script) + " " + quote(dir.string()), true);
+  const std::string plot_cmd = quote(script) + " " + quote(dir.string());
+
+  // Without summary.json: the controller comes from the control CSV, the case is
+  // unknown, the trim is the first plant sample.
+  const auto bare = run_command(plot_cmd, true);
+  ASSERT_EQ(bare.exit_code, 0) << bare.out;
+  EXPECT_NE(bare.out.find("trim V0 = 7702.08 ft/s, h0 = 85000 ft (the first plant sample"),
+            std::string::npos)
+      << bare.out;
+  EXPECT_NE(read_file(dir / "plots" / "velocity.svg").find("unknown, controller asmc"),
+            std::string::npos);
+
+  // With summary.json and gains.yaml, as a run folder of scripts/fly.sh has them.
+  {
+    std::ofstream(dir / "summary.json")
+        << "{\n  \"controller\": \"asmc\",\n  \"case\": \"case2\",\n  \"mode\": \"distributed\"\n}\n";
+    std::ofstream(dir / "gains.yaml")
+        << "schema: \"x\"\nx_trim: [85000.5, 7702.5, 0.0315, 0.0315, 0, 0, 0, 0, 0]  # h ft, V ft/s\n";
+  }
+  const auto plot = run_command(plot_cmd, true);
   ASSERT_EQ(plot.exit_code, 0) << plot.out;
-  for (const char* name : {"velocity", "altitude", "velocity_error", "altitude_error", "angles",
-                           "inputs", "sliding_surface", "rho_hat"})
+  EXPECT_NE(plot.out.find("trim V0 = 7702.5 ft/s, h0 = 85000.5 ft (x_trim of"), std::string::npos)
+      << plot.out;
+  // The paper's layout: velocity and altitude each a two-panel figure (change
+  // from trim against command and reference, and the tracking error).
+  for (const char* name :
+       {"velocity", "altitude", "angles", "inputs", "sliding_surface", "rho_hat"}) {
     for (const char* ext : {".png", ".svg"}) {
       const auto p = dir / "plots" / (std::string(name) + ext);
       ASSERT_TRUE(std::filesystem::exists(p)) << p;
       EXPECT_GT(std::filesystem::file_size(p), 1000U) << p;
     }
+    // Every title names the case and the controller.
+    const auto svg = read_file(dir / "plots" / (std::string(name) + ".svg"));
+    EXPECT_NE(svg.find("case2, controller asmc"), std::string::npos) << name;
+  }
+  const auto velocity = read_file(dir / "plots" / "velocity.svg");
+  for (const char* text : {"ΔV = V − V(0)", "command ΔV", "reference ΔV", "tracking error"})
+    EXPECT_NE(velocity.find(text), std::string::npos) << text;
+  EXPECT_NE(read_file(dir / "plots" / "angles.svg").find("γ = θ − α"), std::string::npos);
+  EXPECT_NE(read_file(dir / "plots" / "rho_hat.svg").find("ρ̂"), std::string::npos);
+
+  // A missing column is a clear error naming the file and the column.
+  const auto reference_csv = dir / "csv" / "fahv_reference.csv";
+  const std::string reference_text = read_file(reference_csv);
+  {
+    std::string cut = reference_text;
+    const std::string column = "command.V_cmd [ft/s]";
+    const auto at = cut.find(column);
+    ASSERT_LT(at, cut.find('\n'));
+    cut.replace(at, column.size(), "command.V [ft/s]");
+    std::ofstream(reference_csv, std::ios::binary | std::ios::trunc) << cut;
+  }
+  const auto no_column = run_command(plot_cmd, true);
+  EXPECT_NE(no_column.exit_code, 0);
+  EXPECT_EQ(no_column.out, "plot_run.sh: the CSV file '" + (dir / "csv").string() +
+                               "/fahv_reference.csv' has no column 'command.V_cmd [ft/s]'.\n");
 
   // A missing CSV is a clear error naming the file.
-  std::filesystem::remove(dir / "csv" / "fahv_reference.csv");
-  const auto missing = run_command(quote(script) + " " + quote(dir.string()), true);
+  std::filesystem::remove(reference_csv);
+  const auto missing = run_command(plot_cmd, true);
   EXPECT_NE(missing.exit_code, 0);
   EXPECT_NE(missing.out.find("missing CSV file"), std::string::npos) << missing.out;
   EXPECT_NE(missing.out.find("fahv_reference.csv"), std::string::npos) << missing.out;
