@@ -24,9 +24,13 @@ eval key_below
 set xlabel "t [s]"
 set format y "%g"
 set lmargin 12
+# The key row clear of the time-axis label.
+set xlabel offset 0, 0.4
 # Room above and below the curves, so a command at its final value is not hidden by the border.
 set offsets 0, 0, graph 0.06, graph 0.06
 
+# (The reference r is drawn last, dashed over the response, so that it stays
+# visible where the two coincide.)
 # One figure an output, two panels side by side as in the paper's Figs 2 and 5:
 # (a) the change from trim against the step command and the prefiltered
 # reference r, (b) the tracking error, on the same time axis. Side by side rather
@@ -39,8 +43,8 @@ set multiplot layout 1,2 title heading("Velocity") font ",13"
 set title "(a) change from trim ΔV = V − V(0): command, reference r, response"
 set ylabel "ΔV [ft/s]"
 plot tracking using 1:4 with steps lw 2 dt 3 lc rgb "#000000" title "command ΔV_{cmd}", \
-     tracking using 1:3 with lines lw 2 dt 2 lc rgb "#d62728" title "reference ΔV_{ref}", \
-     tracking using 1:2 with lines lw 2 lc rgb "#1f77b4" title "response ΔV"
+     tracking using 1:2 with lines lw 2 lc rgb "#1f77b4" title "response ΔV", \
+     tracking using 1:3 with lines lw 2 dt 2 lc rgb "#d62728" title "reference ΔV_{ref}"
 set title "(b) velocity tracking error"
 set ylabel "V − V_{ref} [ft/s]"
 plot tracking using 1:5 with lines lw 2 lc rgb "#1f77b4" title "V − V_{ref}"
@@ -51,8 +55,8 @@ set multiplot layout 1,2 title heading("Altitude") font ",13"
 set title "(a) change from trim Δh = h − h(0): command, reference r, response"
 set ylabel "Δh [ft]"
 plot tracking using 1:8 with steps lw 2 dt 3 lc rgb "#000000" title "command Δh_{cmd}", \
-     tracking using 1:7 with lines lw 2 dt 2 lc rgb "#d62728" title "reference Δh_{ref}", \
-     tracking using 1:6 with lines lw 2 lc rgb "#1f77b4" title "response Δh"
+     tracking using 1:6 with lines lw 2 lc rgb "#1f77b4" title "response Δh", \
+     tracking using 1:7 with lines lw 2 dt 2 lc rgb "#d62728" title "reference Δh_{ref}"
 set title "(b) altitude tracking error"
 set ylabel "h − h_{ref} [ft]"
 plot tracking using 1:9 with lines lw 2 lc rgb "#1f77b4" title "h − h_{ref}"
