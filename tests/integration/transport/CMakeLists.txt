@@ -1,9 +1,16 @@
 # fahv::transport tests.
-#   test_msg_idl_consistency (unit): every .msg and its .idl declare the same fields.
+#   test_generated_msg_types (integration): the generated types are exactly the
+#     idl/**/msg/*.msg files, with their ROS 2 DDS names and the fields the
+#     recorder reads from the .msg files.
 #   test_transport_unit (unit): QoS values, rosbag2 QoS YAML, conversions (no DDS traffic).
 #   test_transport (integration): round trips over DDS, a peer killed with
 #     SIGKILL (transport_peer_helper); each test on its own DDS domain (110-119).
-fahv_add_gtest(test_msg_idl_consistency SOURCES msg_idl_consistency_test.cpp LABEL unit)
+fahv_add_gtest(test_generated_msg_types SOURCES generated_msg_types_test.cpp
+  DEPS fahv::msgs fahv::recording LABEL integration)
+target_compile_definitions(test_generated_msg_types PRIVATE
+  FAHV_IDL_SOURCE_DIR="${FAHV_IDL_SOURCE_DIR}"
+  FAHV_IDL_GENERATED_DIR="${FAHV_IDL_GENERATED_DIR}"
+  FAHV_IDL_GEN_DIR="${FAHV_IDL_GEN_DIR}")
 
 fahv_add_gtest(test_transport_unit SOURCES transport_unit_test.cpp DEPS fahv::transport fahv::lockstep LABEL unit)
 
