@@ -3,6 +3,7 @@
 // closing note and docs/closed_loop_study.md (same code, fahv_inprocess).
 #include <gtest/gtest.h>
 
+#include "fahv/app/exit_codes.hpp"
 #include "lockstep_run.hpp"
 
 namespace fahv::e2e {
@@ -64,7 +65,7 @@ TEST(ClosedLoopAcceptance, BaselineLosesCaseIIWhereTheAsmcHoldsIt) {
   const bool lost = o.status == "aborted" || o.e_V > 10 * kMaxEV || o.e_h > 10 * kMaxEH;
   EXPECT_TRUE(lost) << o.run.plant_log;
   if (o.status == "aborted") {
-    EXPECT_EQ(o.run.plant_code, 3);
+    EXPECT_EQ(o.run.plant_code, app::kExitRunAborted);
     EXPECT_NE(o.run.plant_log.find("|alpha|"), std::string::npos) << o.run.plant_log;
   }
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "fahv/run/trace.hpp"
+#include "fahv/app/exit_codes.hpp"
 #include "lockstep_run.hpp"
 
 namespace fahv::e2e {
@@ -85,7 +86,7 @@ void expect_others_stop_after_kill(const std::string& victim, int domain) {
     const double after = std::chrono::duration<double>(g[i].ended_at() - killed_at).count();
     EXPECT_LT(after, 2.0) << name << " stopped " << after << " s after the kill; its log:\n"
                           << g.log(i);
-    EXPECT_EQ(g.exit_code(i), 2) << name << ": " << g.log(i);
+    EXPECT_EQ(g.exit_code(i), app::kExitPeerLost) << name << ": " << g.log(i);
     EXPECT_NE(g.log(i).find(victim), std::string::npos)
         << name << " does not name " << victim << ": " << g.log(i);
     ::testing::Test::RecordProperty(name + "_stopped_after_s", std::to_string(after));
@@ -113,7 +114,7 @@ TEST(LockstepE2E, StartUpTimeoutNamesTheMissingPeers) {
   const auto p = g.start("plant_node", {bin("plant_node/plant_node"), "--config", config.string(),
                                         "--gains", shared_gains().string(), "--domain", "176"});
   ASSERT_TRUE(g.wait_all(10s));
-  EXPECT_EQ(g.exit_code(p), 2);
+  EXPECT_EQ(g.exit_code(p), app::kExitPeerLost);
   const std::string log = g.log(p);
   EXPECT_NE(log.find("peers missing after 1 s"), std::string::npos) << log;
   EXPECT_NE(log.find("no subscriber matched on rt/fahv/plant/state (missing: controller_node)"),
@@ -135,7 +136,7 @@ TEST(LockstepE2E, BadConfigurationIsAClearErrorNamingFileAndKey) {
                          {bin("controller_node/controller_node"), "--config", config.string(),
                           "--gains", shared_gains().string(), "--domain", "177"});
   ASSERT_TRUE(g.wait_all(10s));
-  EXPECT_EQ(g.exit_code(c), 1);
+  EXPECT_EQ(g.exit_code(c), app::kExitUsage);
   EXPECT_NE(g.log(c).find(config.string() + ": key 'loop.control_period_s' = '-1'"),
             std::string::npos)
       << g.log(c);
