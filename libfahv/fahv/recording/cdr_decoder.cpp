@@ -43,30 +43,6 @@ bool is_text_bytes(const FieldDef& f) {
          f.array != ArrayKind::none && f.comment.find("ASCII") != std::string::npos;
 }
 
-std::size_t primitive_size(Primitive p) {
-  switch (p) {
-    case Primitive::bool_:
-    case Primitive::byte_:
-    case Primitive::char_:
-    case Primitive::int8:
-    case Primitive::uint8:
-      return 1;
-    case Primitive::int16:
-    case Primitive::uint16:
-      return 2;
-    case Primitive::int32:
-    case Primitive::uint32:
-    case Primitive::float32:
-      return 4;
-    case Primitive::int64:
-    case Primitive::uint64:
-    case Primitive::float64:
-      return 8;
-    default:
-      return 0;
-  }
-}
-
 class Cursor {
  public:
   explicit Cursor(std::span<const std::byte> body) : b_(body) {}

@@ -10,32 +10,6 @@ namespace {
 
 constexpr std::size_t kEncapsulationHeader = 4;
 
-std::size_t fixed_primitive_size(Primitive p) {
-  switch (p) {
-    case Primitive::bool_:
-    case Primitive::byte_:
-    case Primitive::char_:
-    case Primitive::int8:
-    case Primitive::uint8:
-      return 1;
-    case Primitive::int16:
-    case Primitive::uint16:
-      return 2;
-    case Primitive::int32:
-    case Primitive::uint32:
-    case Primitive::float32:
-      return 4;
-    case Primitive::int64:
-    case Primitive::uint64:
-    case Primitive::float64:
-      return 8;
-    case Primitive::string:
-    case Primitive::none:
-      break;
-  }
-  return 0;  // no fixed size
-}
-
 std::size_t aligned(std::size_t offset, std::size_t alignment) {
   return (offset + alignment - 1) / alignment * alignment;
 }
@@ -58,7 +32,7 @@ struct LayoutWalker {
         skip(sub, field + "." + sub.name, offset);
       return;
     }
-    const std::size_t size = fixed_primitive_size(f.primitive);
+    const std::size_t size = primitive_size(f.primitive);
     if (size == 0) variable(field);
     offset = aligned(offset, size) + size;
   }
@@ -95,7 +69,7 @@ std::size_t fixed_field_offset(const MsgDefinitions& defs, std::string_view path
       throw CdrError("Field '" + field + "' of " + defs.root +
                      " is an array: expected a scalar field.");
     if (dot == std::string_view::npos) {
-      const std::size_t size = fixed_primitive_size(target->primitive);
+      const std::size_t size = primitive_size(target->primitive);
       if (size == 0)
         throw CdrError("Field '" + field + "' of " + defs.root +
                        " is not a fixed-size primitive: expected an integer, float or bool.");

@@ -49,6 +49,32 @@ const MsgDef& MsgDefinitions::get(const std::string& name) const {
   return it->second;
 }
 
+std::size_t primitive_size(Primitive p) {
+  switch (p) {
+    case Primitive::bool_:
+    case Primitive::byte_:
+    case Primitive::char_:
+    case Primitive::int8:
+    case Primitive::uint8:
+      return 1;
+    case Primitive::int16:
+    case Primitive::uint16:
+      return 2;
+    case Primitive::int32:
+    case Primitive::uint32:
+    case Primitive::float32:
+      return 4;
+    case Primitive::int64:
+    case Primitive::uint64:
+    case Primitive::float64:
+      return 8;
+    case Primitive::string:
+    case Primitive::none:
+      break;
+  }
+  return 0;
+}
+
 std::string package_of(std::string_view type_name) {
   const auto slash = type_name.find('/');
   return slash == std::string_view::npos ? std::string() : std::string(type_name.substr(0, slash));

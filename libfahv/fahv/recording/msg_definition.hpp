@@ -40,6 +40,10 @@ enum class Primitive {
   string
 };
 
+/// Bytes of one CDR primitive (1, 2, 4 or 8); 0 for string and none, which
+/// have no fixed size.
+std::size_t primitive_size(Primitive p);
+
 enum class ArrayKind { none, fixed, bounded, unbounded };
 
 struct FieldDef {

@@ -88,17 +88,25 @@ class XmlReader {
     if (at == std::string::npos) fail("unterminated " + what);
     i_ = at + end.size();
   }
-  // White space, comments and processing instructions (<?xml ...?>, <?xml-model ...?>).
+  // Skips one comment or processing instruction (<?xml ...?>, <?xml-model ...?>)
+  // at the cursor; false when there is none. DTDs and CDATA are refused.
+  bool skip_markup() {
+    if (starts_with("<!--")) {
+      skip_past("-->", "comment");
+    } else if (starts_with("<?")) {
+      skip_past("?>", "processing instruction");
+    } else if (starts_with("<!")) {
+      fail("DTDs and CDATA sections are not supported");
+    } else {
+      return false;
+    }
+    return true;
+  }
+  // White space, comments and processing instructions.
   void skip_misc() {
     for (;;) {
       skip_space();
-      if (starts_with("<!--")) {
-        skip_past("-->", "comment");
-      } else if (starts_with("<?")) {
-        skip_past("?>", "processing instruction");
-      } else if (starts_with("<!")) {
-        fail("DTDs and CDATA sections are not supported");
-      } else {
+      if (!skip_markup()) {
         return;
       }
     }
@@ -171,15 +179,7 @@ class XmlReader {
         ++i_;
         return e;
       }
-      if (starts_with("<!--")) {
-        skip_past("-->", "comment");
-      } else if (starts_with("<?")) {
-        skip_past("?>", "processing instruction");
-      } else if (starts_with("<!")) {
-        fail("DTDs and CDATA sections are not supported");
-      } else {
-        e->children.push_back(element());
-      }
+      if (!skip_markup()) e->children.push_back(element());
     }
   }
 
