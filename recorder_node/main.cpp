@@ -81,10 +81,10 @@ int main(int argc, char** argv) {
   cli.add_option("--grace", options.grace_s,
                  "seconds without data after the final state (or after a peer left) before "
                  "finishing")
-      ->check(CLI::PositiveNumber);
+      ->check(app::finite_range(0.01, 3600.0, "s"));
   cli.add_option("--flush-period", options.flush_period_s,
                  "write the open chunk at least this often (wall seconds)")
-      ->check(CLI::PositiveNumber);
+      ->check(app::finite_range(0.001, 3600.0, "s"));
   cli.add_flag("--overwrite", options.mcap.overwrite, "replace an existing output file");
   if (auto code = app::parse_command_line(cli, argc, argv)) return *code;
 

@@ -1,6 +1,8 @@
 #include "fahv/app/command_line.hpp"
 
 #include <cerrno>
+#include <cmath>
+#include <sstream>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -28,6 +30,24 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
     return kExitUsage;
   }
   return std::nullopt;
+}
+
+CLI::Validator finite_range(double min, double max, const std::string& unit) {
+  std::ostringstream range;
+  range << "[" << min << ", " << max << "] " << unit;
+  const std::string expected = range.str();
+  return CLI::Validator(
+      [min, max, expected](std::string& text) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v < min ||
+            v > max) {
+          return "'" + text + "': expected a finite number in " + expected;
+        }
+        return {};
+      },
+      "NUMBER in " + expected);
 }
 
 int default_domain_id() {

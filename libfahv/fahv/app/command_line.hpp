@@ -18,6 +18,10 @@ namespace fahv::app {
 /// "<program>: usage error: ..." with a pointer to --help).
 std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv);
 
+/// A CLI11 check: a finite number in [min, max] (NaN and infinities refused,
+/// which CLI::Range lets through); the message names the range and the unit.
+CLI::Validator finite_range(double min, double max, const std::string& unit);
+
 /// The DDS domain when no --domain is given: ROS_DOMAIN_ID if set (must be an
 /// integer in [0, 232], else a usage error naming the variable), else 0.
 int default_domain_id();

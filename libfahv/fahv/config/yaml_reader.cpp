@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace fahv::config {
@@ -42,6 +43,35 @@ Section::Section(std::string file, std::string prefix, YAML::Node node)
       node_(std::move(node)),
       used_(std::make_shared<std::set<std::string>>()) {}
 
+namespace {
+// yaml-cpp keeps every pair of a mapping and looks up the first, so a repeated
+// key would be silently shadowed: refuse it, naming both lines.
+void reject_duplicate_keys(const YAML::Node& node, const std::string& file,
+                           const std::string& prefix) {
+  if (node.IsSequence()) {
+    std::size_t i = 0;
+    for (const auto& item : node) {
+      reject_duplicate_keys(item, file, prefix + "[" + std::to_string(i++) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> seen;  // key -> line (1-based)
+  for (const auto& pair : node) {
+    const std::string key = pair.first.Scalar();
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    const int line = pair.first.Mark().line + 1;
+    const auto [it, fresh] = seen.emplace(key, line);
+    if (!fresh) {
+      throw ConfigError(file + ": key '" + path + "' appears twice (lines " +
+                        std::to_string(it->second) + " and " + std::to_string(line) +
+                        "): expected each key once");
+    }
+    reject_duplicate_keys(pair.second, file, path);
+  }
+}
+}  // namespace
+
 Section Section::load_file(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) {
@@ -63,6 +93,7 @@ Section Section::from_string(const std::string& text, const std::string& name) {
   if (!root.IsMap()) {
     throw ConfigError(name + ": the top level must be a mapping of keys to values");
   }
+  reject_duplicate_keys(root, name, "");
   return Section(name, "", root);
 }
 

@@ -47,6 +47,22 @@ TEST(AppCommandLine, UsageErrorsExitTwoNotCli11Numbers) {
   EXPECT_EQ(parse(app4, {"--help"}), std::optional<int>(kExitOk));
 }
 
+TEST(AppCommandLine, FiniteRangeRefusesNanInfinityAndOutOfRange) {
+  for (const std::string bad : {"nan", "inf", "-1", "1e300", "", "2x"}) {
+    CLI::App app{"t", "prog"};
+    double v = 1.0;
+    app.add_option("--grace", v)->check(finite_range(0.01, 3600.0, "s"));
+    EXPECT_EQ(parse(app, {"--grace", bad}), std::optional<int>(kExitUsage)) << bad;
+  }
+  CLI::App app{"t", "prog"};
+  double v = 1.0;
+  app.add_option("--grace", v)->check(finite_range(0.01, 3600.0, "s"));
+  EXPECT_EQ(parse(app, {"--grace", "2.5"}), std::nullopt);
+  EXPECT_EQ(v, 2.5);
+  EXPECT_EQ(finite_range(0.01, 3600.0, "s")(std::string("-1")),
+            "'-1': expected a finite number in [0.01, 3600] s");
+}
+
 TEST(AppCommandLine, DomainDefaultsToRosDomainId) {
   int domain = -1;
   ::setenv("ROS_DOMAIN_ID", "42", 1);
