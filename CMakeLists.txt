@@ -42,6 +42,7 @@ add_subdirectory(plant_node)
 add_subdirectory(reference_node)
 add_subdirectory(controller_node)
 add_subdirectory(synthesis_tool)
+add_subdirectory(campaign_tool)
 add_subdirectory(recorder_node)
 add_subdirectory(tools)
 

@@ -15,6 +15,9 @@ loop:
 
 plant:
   alpha_limit_deg: 30.0      # deg. |alpha| beyond this leaves the model's domain: the run stops
+  integrator: cvode          # cvode: CVODE BDF, adaptive, restarted every period | erk: fixed-step RK4
+  erk:                       # fixed-step explicit Runge-Kutta (classical RK4), no per-period restart
+    substeps: 2              # RK4 steps per control period (h = control_period_s / substeps)
   cvode:                     # SUNDIALS CVODE, BDF with the exact Jacobian
     rtol: 1.0e-8             # -
     max_steps: 20000         # internal steps per control period

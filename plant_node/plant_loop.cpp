@@ -1,12 +1,12 @@
+#include "plant_loop.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "plant_loop.hpp"
-
 #include "fahv/lockstep/message_conversion.hpp"
-#include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
+#include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/lockstep/reference_window.hpp"
 #include "fahv/run/plant_process.hpp"
 #include "fahv/run/trace.hpp"
@@ -52,7 +52,8 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
                      cfg.loop.startup_timeout_s);
 
   run::SummaryAccumulator acc(cfg.controller.name, reference::case_name(cfg.reference.which),
-                               cfg.loop.control_period_s);
+                              cfg.loop.control_period_s);
+  acc.enable_metrics(run::make_flight_metrics(cfg, c.nominal, c.gains));
   const auto wall0 = std::chrono::steady_clock::now();
   const auto progress_every = static_cast<std::uint64_t>(
       std::max(1.0, std::round(cfg.loop.progress_interval_s / cfg.loop.control_period_s)));

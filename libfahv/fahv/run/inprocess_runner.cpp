@@ -19,6 +19,8 @@ RunSummary run_inprocess(const RunConfig& config, const model::VehicleParams& no
   ControllerProcess controller(config, gains);
   SummaryAccumulator acc(controller.name(), reference::case_name(config.reference.which),
                          config.loop.control_period_s);
+  acc.enable_metrics(make_flight_metrics(config, nominal, gains));
+  acc.set_validity(options.validity);
   std::optional<TraceWriter> trace;
   if (options.trace_file) trace.emplace(*options.trace_file);
 
@@ -50,7 +52,8 @@ RunSummary run_inprocess(const RunConfig& config, const model::VehicleParams& no
     plant.advance(u);
     reference.advance();
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!failure.empty()) return acc.finish(RunMode::kInProcess, RunStatus::kFailed, failure, wall);
   return acc.finish(RunMode::kInProcess, plant.end_status(), plant.abort_reason(), wall);
 }

@@ -7,10 +7,10 @@
 #include <functional>
 #include <optional>
 
+#include "fahv/gains/gains.hpp"
 #include "fahv/run/run_config.hpp"
 #include "fahv/run/run_summary.hpp"
 #include "fahv/run/samples.hpp"
-#include "fahv/gains/gains.hpp"
 
 namespace fahv::run {
 
@@ -21,6 +21,8 @@ struct InProcessOptions {
   std::function<void(const StateSample&, const ReferenceSample&, const ControlSample*)> on_step;
   /// Called every progress_interval_s of simulated time.
   std::function<void(const StateSample&, const SummaryAccumulator&)> on_progress;
+  /// The input range the summary checks (default: InputValidity{}).
+  InputValidity validity;
 };
 
 RunSummary run_inprocess(const RunConfig& config, const model::VehicleParams& nominal,

@@ -10,8 +10,7 @@ PlantProcess::PlantProcess(const RunConfig& config, const model::VehicleParams& 
                            const gains::Gains& gains)
     : config_(config), num_steps_(config.loop.num_steps()) {
   const model::VehicleParams truth = model::apply_uncertainty(nominal, config.plant.uncertainty);
-  integrator_ =
-      std::make_unique<sim::PlantIntegrator>(truth, config.plant.disturbance, config.plant.cvode);
+  integrator_ = sim::make_integrator(truth, config.plant.disturbance, config.plant.integrator);
   integrator_->reset(0.0, gains.x_trim);
   current_.step = 0;
   current_.t = 0.0;

@@ -1,16 +1,17 @@
 // The plant's side of the lockstep loop, without any transport: publishes x_k
 // at t_k, takes u_k for exactly step k, holds it over [t_k, t_k+1) and
-// integrates Eq. 1 (plus disturbance) with CVODE. Stops with a reason when the
+// integrates Eq. 1 (plus disturbance) with the configured integrator
+// (CVODE or fixed-step RK4). Stops with a reason when the
 // state leaves the model's domain (non-finite, V <= 0, |alpha| > limit).
 #pragma once
 
 #include <memory>
 #include <string>
 
+#include "fahv/gains/gains.hpp"
 #include "fahv/run/run_config.hpp"
 #include "fahv/run/run_status.hpp"
 #include "fahv/run/samples.hpp"
-#include "fahv/gains/gains.hpp"
 
 namespace fahv::run {
 
@@ -33,9 +34,12 @@ class PlantProcess {
   /// How the run stands by the plant: running, finished or aborted.
   RunStatus end_status() const {
     switch (current_.status) {
-      case PlantStatus::kRunning: return RunStatus::kRunning;
-      case PlantStatus::kFinished: return RunStatus::kFinished;
-      case PlantStatus::kAborted: return RunStatus::kAborted;
+      case PlantStatus::kRunning:
+        return RunStatus::kRunning;
+      case PlantStatus::kFinished:
+        return RunStatus::kFinished;
+      case PlantStatus::kAborted:
+        return RunStatus::kAborted;
     }
     return RunStatus::kFailed;
   }
@@ -43,7 +47,7 @@ class PlantProcess {
 
  private:
   const RunConfig& config_;
-  std::unique_ptr<sim::PlantIntegrator> integrator_;
+  std::unique_ptr<sim::Integrator> integrator_;
   std::uint64_t num_steps_;
   StateSample current_;
   std::string abort_reason_;

@@ -48,6 +48,15 @@ sim::CvodeSettings load_cvode(const config::Section& s) {
   return c;
 }
 
+sim::ErkSettings load_erk(const config::Section& s) {
+  sim::ErkSettings e;
+  const auto n = s.integer("substeps");
+  if (n < 1 || n > 1000) s.fail("substeps", std::to_string(n), "an integer in [1, 1000]");
+  e.substeps = static_cast<int>(n);
+  s.finish();
+  return e;
+}
+
 }  // namespace
 
 RunConfig load_run_config(const std::filesystem::path& file, const RunOverrides& overrides) {
@@ -97,7 +106,13 @@ RunConfig load_run_config(const std::filesystem::path& file, const RunOverrides&
   }
 
   const auto plant = root.section("plant");
-  rc.plant.cvode = load_cvode(plant.section("cvode"));
+  if (plant.has("integrator")) {
+    const auto kind = plant.choice("integrator", sim::integrator_names());
+    rc.plant.integrator.kind =
+        kind == "erk" ? sim::IntegratorKind::kErk : sim::IntegratorKind::kCvode;
+  }
+  rc.plant.integrator.cvode = load_cvode(plant.section("cvode"));
+  if (auto erk = plant.optional_section("erk")) rc.plant.integrator.erk = load_erk(*erk);
   rc.plant.alpha_limit_rad = plant.positive("alpha_limit_deg") * model::kDegToRad;
   rc.plant.uncertainty = model::load_uncertainty(plant.section("uncertainty"));
   rc.plant.disturbance = model::load_disturbance(plant.section("disturbance"));
@@ -107,8 +122,8 @@ RunConfig load_run_config(const std::filesystem::path& file, const RunOverrides&
   if (overrides.reference_case) {
     const auto which = reference::parse_case(*overrides.reference_case);
     if (!which) {
-      throw config::ConfigError("--case '" + *overrides.reference_case + "': expected one of: " +
-                                config::join(reference::case_names()));
+      throw config::ConfigError("--case '" + *overrides.reference_case +
+                                "': expected one of: " + config::join(reference::case_names()));
     }
     rc.reference.which = *which;
   }

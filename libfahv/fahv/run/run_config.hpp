@@ -13,7 +13,7 @@
 #include "fahv/model/disturbance.hpp"
 #include "fahv/model/uncertainty.hpp"
 #include "fahv/reference/reference_settings.hpp"
-#include "fahv/sim/plant_integrator.hpp"
+#include "fahv/sim/integrator.hpp"
 
 namespace fahv::run {
 
@@ -39,7 +39,8 @@ struct LoopSettings {
 };
 
 struct PlantSettings {
-  sim::CvodeSettings cvode;
+  /// plant.integrator (cvode | erk) with plant.cvode and plant.erk.
+  sim::IntegratorSettings integrator;
   double alpha_limit_rad = 30.0 * model::kDegToRad;  ///< |alpha| beyond this stops the run
   model::Uncertainty uncertainty;
   model::Disturbance disturbance;

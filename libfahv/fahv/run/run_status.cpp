@@ -4,10 +4,14 @@ namespace fahv::run {
 
 std::string_view to_string(RunStatus status) {
   switch (status) {
-    case RunStatus::kRunning: return "running";
-    case RunStatus::kFinished: return "finished";
-    case RunStatus::kAborted: return "aborted";
-    case RunStatus::kFailed: return "failed";
+    case RunStatus::kRunning:
+      return "running";
+    case RunStatus::kFinished:
+      return "finished";
+    case RunStatus::kAborted:
+      return "aborted";
+    case RunStatus::kFailed:
+      return "failed";
   }
   return "unknown";
 }
@@ -18,10 +22,13 @@ std::string_view to_string(RunMode mode) {
 
 app::ExitCode exit_code_of(RunStatus status) {
   switch (status) {
-    case RunStatus::kFinished: return app::kExitOk;
-    case RunStatus::kAborted: return app::kExitRunAborted;
+    case RunStatus::kFinished:
+      return app::kExitOk;
+    case RunStatus::kAborted:
+      return app::kExitRunAborted;
     case RunStatus::kRunning:
-    case RunStatus::kFailed: return app::kExitRunFailed;
+    case RunStatus::kFailed:
+      return app::kExitRunFailed;
   }
   return app::kExitInternal;
 }

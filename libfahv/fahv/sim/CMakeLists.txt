@@ -1,3 +1,3 @@
 fahv_add_module(sim
-  SOURCES plant_integrator.cpp eigen_dense_solver.cpp
+  SOURCES integrator.cpp plant_integrator.cpp erk_integrator.cpp eigen_dense_solver.cpp
   DEPS fahv::model fahv_sundials)

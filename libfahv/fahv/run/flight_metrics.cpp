@@ -1,0 +1,50 @@
+#include "fahv/run/flight_metrics.hpp"
+
+#include "fahv/model/uncertainty.hpp"
+#include "fahv/model/vehicle_model.hpp"
+#include "fahv/run/run_config.hpp"
+
+namespace fahv::run {
+
+FlightMetrics::FlightMetrics(const model::VehicleParams& truth,
+                             const model::Disturbance& disturbance, const gains::Gains& gains,
+                             double delta, double dt)
+    : truth_(truth), disturbance_(disturbance), gains_(gains), delta_(delta), dt_(dt) {}
+
+StepMetrics FlightMetrics::evaluate(const StateSample& xs, const ReferenceSample& rs,
+                                    const ControlSample& us) const {
+  const gains::Gains& g = gains_;
+  const model::State x = xs.x - g.x_trim;
+  const model::State xm = rs.xm - g.x_trim;
+  const control::Vector2 y_trim(g.x_trim(model::kV), g.x_trim(model::kH));
+  const control::Vector2 r = rs.r - y_trim;
+  const model::Input u = us.u - g.u_trim;
+  const model::State e = x - xm;
+  // Eq. 1 and 3: the true plant's rate at (x_k, u_k).
+  model::State x_dot = model::state_derivative(truth_, xs.x, us.u);
+  if (disturbance_.enabled) x_dot += disturbance_.evaluate(xs.t);
+  const model::State xm_dot = g.Am * xm + g.Bm * r;  // Eq. 4
+  const model::State e_dot = x_dot - xm_dot;
+  const model::State psi = e_dot - g.Am * e - g.B * (u + g.M * x - g.G * r);  // Eq. 8
+  StepMetrics m;
+  m.psi_norm = (psi.array() / g.state_scale.array()).matrix().norm();
+  m.e_norm = (e.array() / g.state_scale.array()).matrix().norm();
+  const double s_norm = us.s.norm();
+  m.k_dt = dt_ * g.S_norm * m.e_norm * us.rho_hat / (s_norm + delta_);
+  return m;
+}
+
+FlightMetrics make_flight_metrics(const RunConfig& config, const model::VehicleParams& nominal,
+                                  const gains::Gains& gains) {
+  double delta = gains.delta;
+  // The ASMC may override delta (controller.asmc.delta); the other laws have no
+  // switching term (rho_hat = 0), so their k dt is 0 whatever delta is.
+  const auto it = config.controller.own.find("asmc");
+  if (config.controller.name == "asmc" && it != config.controller.own.end()) {
+    delta = it->second.positive_or("delta", delta);
+  }
+  return FlightMetrics(model::apply_uncertainty(nominal, config.plant.uncertainty),
+                       config.plant.disturbance, gains, delta, config.loop.control_period_s);
+}
+
+}  // namespace fahv::run
