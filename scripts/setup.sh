@@ -21,6 +21,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libzstd-dev liblz4-dev
   gnuplot-nox zstd nodejs npm
+  libopenmpi-dev openmpi-bin
 )
 
 log() { printf 'setup: %s\n' "$*"; }

@@ -1,0 +1,93 @@
+#include "campaign_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include "fahv/config/yaml_reader.hpp"
+#include "flight_list.hpp"
+
+namespace fahv::campaign {
+namespace {
+
+const std::string kGood = R"(schema: fahvsim.campaign/1
+name: t
+base_config: sim.yaml
+cases: [case2]
+controllers: [asmc, baseline]
+horizon_s: 5.0
+disturbance: [off, on]
+pass:
+  max_abs_e_V_ft_s: 5.0
+  max_abs_e_h_ft: 200.0
+monte_carlo:
+  draws: 4
+  seed: 3
+vertices:
+  multipliers: [S, c_e]
+worst_case:
+  metric: final_abs_e_h_ft
+  budget: 10
+)";
+
+std::string error_with(const std::string& from, const std::string& to) {
+  std::string text = kGood;
+  const auto pos = text.find(from);
+  if (pos == std::string::npos) throw std::runtime_error("no '" + from + "'");
+  text.replace(pos, from.size(), to);
+  try {
+    parse_campaign(text, "c.yaml");
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(CampaignFile, ReadsTheGoodFileAndItsDefaults) {
+  const CampaignSpec c = parse_campaign(kGood, "c.yaml");
+  EXPECT_EQ(c.controllers.size(), 2u);
+  EXPECT_EQ(c.disturbance, (std::vector<bool>{false, true}));
+  EXPECT_DOUBLE_EQ(c.half_width[*multiplier_index("CL_alpha")], 0.10);
+  EXPECT_DOUBLE_EQ(c.half_width[*multiplier_index("S")], 0.05);
+  EXPECT_DOUBLE_EQ(c.pass.validity.Phi_min, 0.0);
+  EXPECT_DOUBLE_EQ(c.pass.validity.Phi_max, 1.0);
+  // 4 groups x (4 draws + 4 corners).
+  const auto flights = initial_flights(c);
+  ASSERT_EQ(flights.size(), 32u);
+  EXPECT_EQ(flights[4].kind, FlightKind::kVertex);
+  EXPECT_DOUBLE_EQ(flights[4].multipliers[*multiplier_index("S")], 0.95);
+  EXPECT_DOUBLE_EQ(flights[4].multipliers[*multiplier_index("c_e")], 0.90);
+  // Common random numbers: every group flies the same draws, all inside the box.
+  EXPECT_EQ(flights[0].multipliers, flights[8].multipliers);
+  for (const auto& f : flights) {
+    for (std::size_t i = 0; i < kNumMultipliers; ++i) {
+      EXPECT_LE(std::abs(f.multipliers[i] - 1.0), c.half_width[i] + 1e-15);
+    }
+  }
+  EXPECT_EQ(spec_to_line(spec_from_line(spec_to_line(flights[3]))), spec_to_line(flights[3]));
+}
+
+TEST(CampaignFile, ErrorsNameTheFileTheKeyTheValueAndWhatWasExpected) {
+  EXPECT_EQ(error_with("cases: [case2]", "cases: [case9]"),
+            "c.yaml: key 'cases[0]' = 'case9': expected one of case1, case2");
+  EXPECT_EQ(error_with("controllers: [asmc, baseline]", "controllers: [asmc, pid]"),
+            "c.yaml: key 'controllers[1]' = 'pid': expected one of asmc, baseline");
+  EXPECT_EQ(error_with("  draws: 4", "  draws: 0"),
+            "c.yaml: key 'monte_carlo.draws' = '0': expected an integer in [1, 10000000]");
+  EXPECT_EQ(error_with("  metric: final_abs_e_h_ft", "  metric: e"),
+            "c.yaml: key 'worst_case.metric' = 'e': expected one of: max_abs_e_h_ft, "
+            "final_abs_e_h_ft, max_abs_e_V_ft_s, final_abs_e_V_ft_s");
+  EXPECT_EQ(error_with("  multipliers: [S, c_e]", "  multipliers: [S, c_f]"),
+            "c.yaml: key 'vertices.multipliers[1]' = 'c_f': expected one of CL_alpha, CL_delta_e, "
+            "CL_0, CD_alpha2, CD_alpha, CD_delta_e2, CD_delta_e, CD_0, CM_alpha2, CM_alpha, CM_0, "
+            "c_e, S, cbar");
+  EXPECT_EQ(error_with("name: t", "name: a/b"),
+            "c.yaml: key 'name' = 'a/b': expected 1 to 64 letters, digits, '_' or '-' (it names "
+            "the output folder)");
+  EXPECT_NE(
+      error_with("horizon_s: 5.0", "horizon_s: 5.0\nhorizon: 3").find("unknown key 'horizon'"),
+      std::string::npos);
+  EXPECT_NE(error_with("  max_abs_e_h_ft: 200.0\n", "").find("missing key 'pass.max_abs_e_h_ft'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace fahv::campaign
