@@ -1,5 +1,6 @@
 // fahv_campaign as a user runs it: the real program on the smoke campaign.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -26,7 +27,8 @@ fs::path fresh(const std::string& name) {
 
 const fs::path& gains() {
   static const fs::path g = [] {
-    const auto d = fresh("gains");
+    // One folder per test process: ctest runs the tests of this file in parallel.
+    const auto d = fresh("gains_" + std::to_string(::getpid()));
     const std::string cmd = FAHV_BINARY_DIR "/synthesis_tool/synthesis_tool --quiet --out " +
                             (d / "gains.yaml").string() + " > " + (d / "log").string() + " 2>&1";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("synthesis failed: " + cmd);
