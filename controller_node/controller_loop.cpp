@@ -1,8 +1,8 @@
 #include "controller_loop.hpp"
 
 #include "fahv/lockstep/message_conversion.hpp"
-#include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
+#include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/lockstep/plant_state_input.hpp"
 #include "fahv/lockstep/reference_window.hpp"
 #include "fahv/run/controller_process.hpp"
@@ -44,9 +44,9 @@ void run_controller_node(const NodeCommon& c) {
       u = controller.compute(x, r);
     } catch (const std::exception& e) {
       // The same words and exit code as the in-process runner's "failed" run.
-      throw LockstepError(std::string("controller_node: run failed: controller failed: ") +
-                              e.what(),
-                          app::kExitRunFailed);
+      throw LockstepError(
+          std::string("controller_node: run failed: controller failed: ") + e.what(),
+          app::kExitRunFailed);
     }
     const auto message = to_message(u);
     writer.publish(message);

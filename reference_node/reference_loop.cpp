@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "fahv/lockstep/message_conversion.hpp"
-#include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
+#include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/transport/endpoint.hpp"
 
 namespace fahv::reference_node {

@@ -15,8 +15,8 @@
 
 #include "dds_roundtrip.hpp"
 #include "distributed_flight.hpp"
-#include "fahv/run/inprocess_runner.hpp"
 #include "fahv/model/vehicle_params.hpp"
+#include "fahv/run/inprocess_runner.hpp"
 
 int main(int argc, char** argv) {
   if (int rc = fahv::bench::maybe_run_roundtrip_echo(argc, argv); rc >= 0) return rc;

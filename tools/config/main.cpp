@@ -66,8 +66,8 @@ std::string replace_top_level(const std::string& text, const std::string& key,
     out += l + "\n";
   }
   if (found != 1)
-    throw ConfigError(file.string() + ": key '" + key + "': expected exactly one top-level line, found " +
-                      std::to_string(found));
+    throw ConfigError(file.string() + ": key '" + key +
+                      "': expected exactly one top-level line, found " + std::to_string(found));
   return out;
 }
 
@@ -77,8 +77,10 @@ void snapshot(const fs::path& sim, const fs::path& dir) {
   fs::copy_file(rc.vehicle_file, dir / "vehicle.yaml", fs::copy_options::overwrite_existing);
   fs::copy_file(rc.design_file, dir / "design.yaml", fs::copy_options::overwrite_existing);
   std::string text = read_text(sim);
-  text = replace_top_level(text, "vehicle_file", "vehicle_file: vehicle.yaml   # copied by fahv_config snapshot", sim);
-  text = replace_top_level(text, "design_file", "design_file: design.yaml     # copied by fahv_config snapshot", sim);
+  text = replace_top_level(text, "vehicle_file",
+                           "vehicle_file: vehicle.yaml   # copied by fahv_config snapshot", sim);
+  text = replace_top_level(text, "design_file",
+                           "design_file: design.yaml     # copied by fahv_config snapshot", sim);
   write_text(dir / "sim.yaml", text);
   fahv::run::load_run_config(dir / "sim.yaml");  // the copy reads as the original did
 }

@@ -2,11 +2,11 @@
 
 #include <cerrno>
 #include <cmath>
-#include <sstream>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <sstream>
 
 #include "fahv/config/yaml_reader.hpp"
 
@@ -25,8 +25,8 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
     std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
     return kExitOk;
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: usage error: %s (see %s --help)\n", app.get_name().c_str(),
-                 e.what(), app.get_name().c_str());
+    std::fprintf(stderr, "%s: usage error: %s (see %s --help)\n", app.get_name().c_str(), e.what(),
+                 app.get_name().c_str());
     return kExitUsage;
   }
   return std::nullopt;

@@ -11,7 +11,6 @@ namespace fahv::config {
 
 namespace {
 
-
 // Strict number parsing: the whole scalar must be a number (YAML's .inf and
 // .nan spellings included, so that they can be rejected as non-finite).
 std::optional<double> parse_number(const std::string& text) {

@@ -14,8 +14,8 @@
 #include <string_view>
 
 #include "fahv/config/yaml_reader.hpp"
-#include "fahv/model/state.hpp"
 #include "fahv/gains/gains.hpp"
+#include "fahv/model/state.hpp"
 
 namespace fahv::control {
 

@@ -6,7 +6,6 @@
 
 namespace fahv::lockstep {
 
-
 builtin_interfaces::msg::Time to_time(double t_s) {
   if (!std::isfinite(t_s)) {
     throw std::out_of_range("fahv::lockstep::to_time: the time " + std::to_string(t_s) +
@@ -66,7 +65,6 @@ std::string get_controller_name(const std::array<std::uint8_t, kControllerNameSi
 std::string get_controller_name(const fahv_msgs::msg::Control& msg) {
   return get_controller_name(msg.controller());
 }
-
 
 namespace {
 template <std::size_t N, typename V>

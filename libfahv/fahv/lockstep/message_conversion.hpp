@@ -14,7 +14,6 @@
 
 namespace fahv::lockstep {
 
-
 // Seconds -> ROS time: sec = floor(t), nanosec = round((t - sec) * 1e9) in
 // [0, 1e9) (carried into sec). Throws std::out_of_range if t is not finite or
 // does not fit int32 seconds.
@@ -31,7 +30,6 @@ void set_controller_name(fahv_msgs::msg::Control& msg, std::string_view name);
 // The name up to the first NUL (all 16 bytes if none).
 std::string get_controller_name(const std::array<std::uint8_t, kControllerNameSize>& field);
 std::string get_controller_name(const fahv_msgs::msg::Control& msg);
-
 
 fahv_msgs::msg::PlantState to_message(const run::StateSample& s);
 run::StateSample from_message(const fahv_msgs::msg::PlantState& m);

@@ -80,7 +80,8 @@ void PeerGuard::wait_matched(const std::vector<Need>& needs, double timeout_s) c
   } catch (const std::runtime_error& e) {
     throw LockstepError(e.what(), app::kExitPeerLost);
   }
-  if (!met) throw LockstepError(name_ + ": interrupted while waiting for peers", app::kExitInterrupted);
+  if (!met)
+    throw LockstepError(name_ + ": interrupted while waiting for peers", app::kExitInterrupted);
 }
 
 }  // namespace fahv::lockstep

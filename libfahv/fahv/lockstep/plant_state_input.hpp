@@ -11,8 +11,8 @@
 namespace fahv::lockstep {
 
 inline run::StateSample take_plant_state(const PeerGuard& guard,
-                                          transport::Reader<fahv_msgs::msg::PlantState>& reader,
-                                          std::uint64_t expected) {
+                                         transport::Reader<fahv_msgs::msg::PlantState>& reader,
+                                         std::uint64_t expected) {
   const auto x = from_message(guard.take(
       reader, [expected] { return "plant state for step " + std::to_string(expected); },
       transport::node::plant));

@@ -1,9 +1,9 @@
 #include "fahv/model/disturbance.hpp"
 
-#include "fahv/config/yaml_reader.hpp"
-
 #include <cmath>
 #include <vector>
+
+#include "fahv/config/yaml_reader.hpp"
 
 namespace fahv::model {
 

@@ -1,9 +1,9 @@
 #include "fahv/model/uncertainty.hpp"
 
-#include "fahv/config/yaml_reader.hpp"
-
 #include <stdexcept>
 #include <string>
+
+#include "fahv/config/yaml_reader.hpp"
 
 namespace fahv::model {
 

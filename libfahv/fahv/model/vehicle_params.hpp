@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <string>
 
-
 namespace fahv::config {
 class Section;  // fahv/config/yaml_reader.hpp; only the loaders below need it
 }  // namespace fahv::config

@@ -6,7 +6,9 @@ const char* case_name(Case c) {
   return c == Case::kCase1 ? "case1" : "case2";
 }
 
-std::vector<std::string> case_names() { return {"case1", "case2"}; }
+std::vector<std::string> case_names() {
+  return {"case1", "case2"};
+}
 
 std::optional<Case> parse_case(std::string_view name) {
   if (name == "case1") return Case::kCase1;

@@ -10,10 +10,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "fahv/model/vehicle_params.hpp"
-#include "fahv/synthesis/design_config.hpp"
 #include "fahv/gains/gains.hpp"
 #include "fahv/gains/provenance.hpp"
+#include "fahv/model/vehicle_params.hpp"
+#include "fahv/synthesis/design_config.hpp"
 #include "fahv/synthesis/linear_system.hpp"
 #include "fahv/synthesis/lmi.hpp"
 #include "fahv/synthesis/reference_model.hpp"
@@ -65,7 +65,8 @@ SynthesisReport synthesize_to_file(const SynthesisOptions& options,
 
 /// The gains file exists, reads and validates, and its recorded vehicle and
 /// design hashes and trim condition match the current inputs.
-gains::Freshness check_fresh(const std::filesystem::path& gains_file, const SynthesisOptions& options);
+gains::Freshness check_fresh(const std::filesystem::path& gains_file,
+                             const SynthesisOptions& options);
 
 /// The staged human-readable report.
 std::string format_report(const SynthesisReport& report);

@@ -1,8 +1,8 @@
 // The distributed closed loop with the real node programs over Fast DDS.
 #include <gtest/gtest.h>
 
-#include "fahv/run/trace.hpp"
 #include "fahv/app/exit_codes.hpp"
+#include "fahv/run/trace.hpp"
 #include "lockstep_run.hpp"
 
 namespace fahv::e2e {
@@ -11,7 +11,7 @@ namespace {
 using namespace std::chrono_literals;
 
 run::Trace inprocess_trace(const std::filesystem::path& dir, const std::filesystem::path& config,
-                            const std::vector<std::string>& extra) {
+                           const std::vector<std::string>& extra) {
   const auto trace = dir / "inprocess_trace.csv";
   std::string cmd = bin("tools/inprocess/fahv_inprocess") + " --quiet --config " + config.string() +
                     " --gains " + shared_gains().string() + " --trace " + trace.string();

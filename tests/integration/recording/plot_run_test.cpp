@@ -59,10 +59,10 @@ TEST(PlotRun, ExportThenPlotWritesEveryFigure) {
 
   // With summary.json and gains.yaml, as a run folder of scripts/fly.sh has them.
   {
-    std::ofstream(dir / "summary.json")
-        << "{\n  \"controller\": \"asmc\",\n  \"case\": \"case2\",\n  \"mode\": \"distributed\"\n}\n";
-    std::ofstream(dir / "gains.yaml")
-        << "schema: \"x\"\nx_trim: [85000.5, 7702.5, 0.0315, 0.0315, 0, 0, 0, 0, 0]  # h ft, V ft/s\n";
+    std::ofstream(dir / "summary.json") << "{\n  \"controller\": \"asmc\",\n  \"case\": "
+                                           "\"case2\",\n  \"mode\": \"distributed\"\n}\n";
+    std::ofstream(dir / "gains.yaml") << "schema: \"x\"\nx_trim: [85000.5, 7702.5, 0.0315, 0.0315, "
+                                         "0, 0, 0, 0, 0]  # h ft, V ft/s\n";
   }
   const auto plot = run_command(plot_cmd, true);
   ASSERT_EQ(plot.exit_code, 0) << plot.out;

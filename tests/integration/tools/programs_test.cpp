@@ -60,21 +60,21 @@ TEST(Programs, ConfigToolSnapshotIsSelfContained) {
   const std::string sim = read(dir / "sim.yaml");
   EXPECT_NE(sim.find("\nvehicle_file: vehicle.yaml"), std::string::npos) << sim;
   EXPECT_NE(sim.find("\ndesign_file: design.yaml"), std::string::npos) << sim;
-  const auto check = run_command(quote(FAHV_CONFIG_TOOL) + " check " + quote((dir / "sim.yaml").string()), true);
+  const auto check =
+      run_command(quote(FAHV_CONFIG_TOOL) + " check " + quote((dir / "sim.yaml").string()), true);
   EXPECT_EQ(check.exit_code, 0) << check.out;
 }
 
 TEST(Programs, UsageErrorsExitTwoWithTheProgramsName) {
-  for (const std::string exe : {FAHV_INPROCESS, FAHV_PLANT_NODE, FAHV_BAG, FAHV_CONFIG_TOOL,
-                                FAHV_SYNTHESIS_TOOL}) {
+  for (const std::string exe :
+       {FAHV_INPROCESS, FAHV_PLANT_NODE, FAHV_BAG, FAHV_CONFIG_TOOL, FAHV_SYNTHESIS_TOOL}) {
     const auto r = run_command(quote(exe) + " --no-such-option", true);
     EXPECT_EQ(r.exit_code, kExitUsage) << exe << "\n" << r.out;
     EXPECT_NE(r.out.find(fs::path(exe).filename().string() + ": usage error"), std::string::npos)
         << r.out;
   }
-  const auto h = run_command(quote(FAHV_INPROCESS) + " --horizon -5 --gains " +
-                                 quote(FAHV_CONFIG_DIR "/sim.yaml"),
-                             true);
+  const auto h = run_command(
+      quote(FAHV_INPROCESS) + " --horizon -5 --gains " + quote(FAHV_CONFIG_DIR "/sim.yaml"), true);
   EXPECT_EQ(h.exit_code, kExitUsage) << h.out;
 }
 
@@ -93,7 +93,8 @@ TEST(Programs, BagTakesARunFolderOrAFileAndNamesWhatIsMissing) {
 TEST(Programs, RuntimeRefusesGainsMadeForAnotherVehicle) {
   const auto dir = fresh_dir("other_vehicle");
   const auto gains = dir / "gains.yaml";
-  auto r = run_command(quote(FAHV_SYNTHESIS_TOOL) + " --quiet --out " + quote(gains.string()), true);
+  auto r =
+      run_command(quote(FAHV_SYNTHESIS_TOOL) + " --quiet --out " + quote(gains.string()), true);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   // Another vehicle: the shipped one with one parameter changed.
   std::string vehicle = read(FAHV_CONFIG_DIR "/vehicle.yaml");
@@ -115,8 +116,8 @@ TEST(Programs, RuntimeRefusesGainsMadeForAnotherVehicle) {
   EXPECT_NE(r.out.find("made for another vehicle"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find((dir / "vehicle.yaml").string()), std::string::npos) << r.out;
   // The same gains with the shipped vehicle fly.
-  r = run_command(quote(FAHV_INPROCESS) + " --quiet --horizon 0.01 --gains " + quote(gains.string()),
-                  true);
+  r = run_command(
+      quote(FAHV_INPROCESS) + " --quiet --horizon 0.01 --gains " + quote(gains.string()), true);
   EXPECT_EQ(r.exit_code, 0) << r.out;
 }
 

@@ -1,6 +1,5 @@
 // fahv::transport over real DDS. Each test uses its own domain id (110-120) so
 // that it can run in parallel with other tests.
-#include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/transport/transport.hpp"
 
 #include <gtest/gtest.h>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
 
 using namespace fahv::transport;

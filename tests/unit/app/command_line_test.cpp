@@ -1,5 +1,7 @@
 // Every program's command line: CLI11's outcomes become the project's exit
 // codes, and the domain defaults to ROS_DOMAIN_ID.
+#include "fahv/app/command_line.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -7,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "fahv/app/command_line.hpp"
 #include "fahv/app/exit_codes.hpp"
 
 namespace fahv::app {

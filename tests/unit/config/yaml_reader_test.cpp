@@ -68,10 +68,9 @@ TEST(YamlReader, TopLevelMustBeAMapping) {
 TEST(YamlReader, DuplicateKeysAreErrorsNamingPathAndLines) {
   EXPECT_EQ(error_of([] { Section::from_string("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
             "d.yaml: key 'a' appears twice (lines 1 and 3): expected each key once");
-  EXPECT_EQ(error_of([] {
-              Section::from_string("loop:\n  horizon_s: 1\n  horizon_s: 2\n", "d.yaml");
-            }),
-            "d.yaml: key 'loop.horizon_s' appears twice (lines 2 and 3): expected each key once");
+  EXPECT_EQ(
+      error_of([] { Section::from_string("loop:\n  horizon_s: 1\n  horizon_s: 2\n", "d.yaml"); }),
+      "d.yaml: key 'loop.horizon_s' appears twice (lines 2 and 3): expected each key once");
   EXPECT_EQ(error_of([] { Section::from_string("l:\n  - {x: 1, x: 2}\n", "d.yaml"); }),
             "d.yaml: key 'l[0].x' appears twice (lines 2 and 2): expected each key once");
   // The same key in different sections is fine.

@@ -1,4 +1,6 @@
 // The checks that a gains file belongs to the files in use.
+#include "fahv/gains/provenance.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -6,7 +8,6 @@
 
 #include "fahv/config/yaml_reader.hpp"
 #include "fahv/gains/file_hash.hpp"
-#include "fahv/gains/provenance.hpp"
 
 namespace fahv::gains {
 namespace {
@@ -14,7 +15,11 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path write_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "fahv_provenance_test";
+  // One folder per test: ctest runs these tests in parallel processes.
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("fahv_provenance_test_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;

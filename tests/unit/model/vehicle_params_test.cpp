@@ -1,4 +1,3 @@
-#include "fahv/config/yaml_reader.hpp"
 #include "fahv/model/vehicle_params.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+
+#include "fahv/config/yaml_reader.hpp"
 
 namespace fahv::model {
 namespace {

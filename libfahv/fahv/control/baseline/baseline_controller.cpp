@@ -2,8 +2,7 @@
 
 namespace fahv::control {
 
-void BaselineController::configure(const gains::Gains& gains,
-                                   const ControllerSettings& settings) {
+void BaselineController::configure(const gains::Gains& gains, const ControllerSettings& settings) {
   gains_ = gains;
   settings_ = settings;
   if (settings.own) settings.own->finish();  // no settings of its own
