@@ -20,6 +20,7 @@
 #include "fahv/config/yaml_reader.hpp"
 #include "fahv/gains/provenance.hpp"
 #include "fahv/run/run_config.hpp"
+#include "fahv/run/run_snapshot.hpp"
 #include "flight.hpp"
 #include "flight_list.hpp"
 #include "plots.hpp"
@@ -53,13 +54,12 @@ std::string utc_stamp() {
 
 struct Inputs {
   FlightContext ctx;
-  fs::path campaign_file, gains_file, vehicle_file, design_file;
+  fs::path campaign_file, gains_file, vehicle_file;
 };
 
 /// Reads and checks everything a flight needs, before anything is written.
 Inputs load_inputs(const fs::path& campaign_file, const fs::path& gains_file,
-                   const std::optional<fs::path>& base_override,
-                   const std::optional<fs::path>& vehicle_override) {
+                   const std::optional<fs::path>& base_override) {
   Inputs in;
   in.campaign_file = campaign_file;
   in.gains_file = gains_file;
@@ -81,8 +81,7 @@ Inputs load_inputs(const fs::path& campaign_file, const fs::path& gains_file,
       rc = fahv::run::load_run_config(in.ctx.base_config, ov);
     }
   }
-  in.vehicle_file = vehicle_override ? *vehicle_override : rc.vehicle_file;
-  in.design_file = rc.design_file;
+  in.vehicle_file = rc.vehicle_file;
   in.ctx.nominal = fahv::model::load_vehicle_params(in.vehicle_file);
   in.ctx.gains = fahv::gains::read_gains(gains_file);
   fahv::gains::require_made_for_vehicle(in.ctx.gains, gains_file, in.vehicle_file);
@@ -194,10 +193,9 @@ int main(int argc, char** argv) {
                                           " there: expected a folder made by fahv_campaign");
         }
       }
-      in = load_inputs(dir / "campaign.yaml", dir / "gains.yaml", dir / "config/sim.yaml",
-                       dir / "config/vehicle.yaml");
+      in = load_inputs(dir / "campaign.yaml", dir / "gains.yaml", dir / "config/sim.yaml");
     } else {
-      in = load_inputs(campaign_file, gains_file, std::nullopt, std::nullopt);
+      in = load_inputs(campaign_file, gains_file, std::nullopt);
     }
     const CampaignSpec& c = in.ctx.campaign;
     const FlyFn fly_one = [&in](const FlightSpec& s) { return fly(in.ctx, s); };
@@ -226,15 +224,13 @@ int main(int argc, char** argv) {
         throw fahv::config::ConfigError("--out " + out_dir + ": " + dir.string() +
                                         " exists already");
       }
-      fs::create_directories(dir / "config");
+      // The run configuration self-contained (its copy names the copied
+      // vehicle and design files); flights read the copies, as a resumed
+      // campaign does.
+      fahv::run::snapshot_run_config(in.ctx.base_config, dir / "config");
       fs::copy_file(in.campaign_file, dir / "campaign.yaml");
-      fs::copy_file(in.ctx.base_config, dir / "config/sim.yaml");
-      fs::copy_file(in.vehicle_file, dir / "config/vehicle.yaml");
-      if (fs::exists(in.design_file)) fs::copy_file(in.design_file, dir / "config/design.yaml");
       fs::copy_file(in.gains_file, dir / "gains.yaml");
-      // Flights read the copies, as a resumed campaign does.
-      in = load_inputs(dir / "campaign.yaml", dir / "gains.yaml", dir / "config/sim.yaml",
-                       dir / "config/vehicle.yaml");
+      in = load_inputs(dir / "campaign.yaml", dir / "gains.yaml", dir / "config/sim.yaml");
     }
     const fs::path csv = dir / "runs.csv";
     std::map<std::uint64_t, FlightResult> rows;
