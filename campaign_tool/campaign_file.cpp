@@ -119,9 +119,7 @@ CampaignSpec parse(const Section& root) {
   for (const auto& d : string_list(root, "disturbance", {"off", "on"}))
     c.disturbance.push_back(d == "on");
   if (root.has("integrator")) {
-    c.integrator = root.choice("integrator", sim::integrator_names()) == "erk"
-                       ? sim::IntegratorKind::kErk
-                       : sim::IntegratorKind::kCvode;
+    c.integrator = *sim::parse_integrator(root.choice("integrator", sim::integrator_names()));
   }
 
   // The box: method.md §7 unless the file says otherwise.

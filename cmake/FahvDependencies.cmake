@@ -35,9 +35,10 @@ endif()
 add_library(fahv_cli11 INTERFACE)
 target_include_directories(fahv_cli11 SYSTEM INTERFACE ${CLI11_INCLUDE_DIR})
 
-# ODE integration: CVODE (BDF) with the dense direct linear solver.
+# ODE integration: CVODE (BDF) with the dense direct linear solver; ARKODE
+# (ERKStep) for the library explicit Runge-Kutta integrator.
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h)
-foreach(lib sundials_cvode sundials_nvecserial sundials_sunmatrixdense sundials_sunlinsoldense)
+foreach(lib sundials_cvode sundials_arkode sundials_nvecserial sundials_sunmatrixdense sundials_sunlinsoldense)
   find_library(FAHV_LIB_${lib} ${lib})
   if(NOT FAHV_LIB_${lib} OR NOT SUNDIALS_INCLUDE_DIR)
     fahv_missing("SUNDIALS (${lib})" "libsundials-dev")

@@ -75,10 +75,13 @@ template <typename T>
 StateT<T> state_derivative_t(const VehicleParams& p, const StateT<T>& x, const InputT<T>& u) {
   using std::cos;
   using std::sin;
-  const T& h = x(kH);
-  const T& V = x(kV);
-  const T& alpha = x(kAlpha);
-  const T& theta = x(kTheta);
+  // Copies, not references: xd may alias x as far as the compiler knows, and
+  // a reload of alpha after a store to xd would keep it from fusing sin(alpha)
+  // and cos(alpha) into one sincos call.
+  const T h = x(kH);
+  const T V = x(kV);
+  const T alpha = x(kAlpha);
+  const T theta = x(kTheta);
   const ForcesT<T> f = compute_forces<T>(p, h, V, alpha, u(kPhi), u(kDeltaE));
   const T gamma = theta - alpha;
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fahv/model/column_product.hpp"
+
 namespace fahv::reference {
 
 using model::kH;
@@ -54,8 +56,8 @@ ReferenceGenerator::Z ReferenceGenerator::derivative(const Z& z) const {
   d(2) = z(3);
   d(3) = wn * wn * (command_dev_(0) - z(2)) - 2.0 * zeta * wn * z(3);
   // Reference model, Eq. 4.
-  d.tail<model::kNumStates>() =
-      model_.Am * z.tail<model::kNumStates>() + model_.Bm * r_deviation(z);
+  d.tail<model::kNumStates>() = model::column_product(model_.Am, z.tail<model::kNumStates>()) +
+                                model::column_product(model_.Bm, r_deviation(z));
   return d;
 }
 

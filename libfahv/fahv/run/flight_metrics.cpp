@@ -1,5 +1,6 @@
 #include "fahv/run/flight_metrics.hpp"
 
+#include "fahv/model/column_product.hpp"
 #include "fahv/model/uncertainty.hpp"
 #include "fahv/model/vehicle_model.hpp"
 #include "fahv/run/run_config.hpp"
@@ -23,9 +24,12 @@ StepMetrics FlightMetrics::evaluate(const StateSample& xs, const ReferenceSample
   // Eq. 1 and 3: the true plant's rate at (x_k, u_k).
   model::State x_dot = model::state_derivative(truth_, xs.x, us.u);
   if (disturbance_.enabled) x_dot += disturbance_.evaluate(xs.t);
-  const model::State xm_dot = g.Am * xm + g.Bm * r;  // Eq. 4
+  const model::State xm_dot =
+      model::column_product(g.Am, xm) + model::column_product(g.Bm, r);  // Eq. 4
   const model::State e_dot = x_dot - xm_dot;
-  const model::State psi = e_dot - g.Am * e - g.B * (u + g.M * x - g.G * r);  // Eq. 8
+  const control::Vector2 v = u + model::column_product(g.M, x) - model::column_product(g.G, r);
+  const model::State psi =
+      e_dot - model::column_product(g.Am, e) - model::column_product(g.B, v);  // Eq. 8
   StepMetrics m;
   m.psi_norm = (psi.array() / g.state_scale.array()).matrix().norm();
   m.e_norm = (e.array() / g.state_scale.array()).matrix().norm();

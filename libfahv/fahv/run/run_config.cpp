@@ -108,8 +108,7 @@ RunConfig load_run_config(const std::filesystem::path& file, const RunOverrides&
   const auto plant = root.section("plant");
   if (plant.has("integrator")) {
     const auto kind = plant.choice("integrator", sim::integrator_names());
-    rc.plant.integrator.kind =
-        kind == "erk" ? sim::IntegratorKind::kErk : sim::IntegratorKind::kCvode;
+    rc.plant.integrator.kind = *sim::parse_integrator(kind);  // choice() checked the name
   }
   rc.plant.integrator.cvode = load_cvode(plant.section("cvode"));
   if (auto erk = plant.optional_section("erk")) rc.plant.integrator.erk = load_erk(*erk);

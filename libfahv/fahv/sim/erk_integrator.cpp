@@ -30,9 +30,11 @@ const State& ErkIntegrator::advance(const model::Input& u, double t1) {
   const double t0 = t_;
   const double h = (t1 - t0) / n;
   const bool disturbed = disturbance_.enabled;
+  // The stages are not domain-checked one by one: a stage outside the domain
+  // (V <= 0, non-finite) makes the result non-finite or V <= 0, checked below.
   auto F = [&](double t, const State& x) -> State {
-    State xd = model::state_derivative(params_, x, u);  // Eq. 1, domain-checked
-    if (disturbed) xd += disturbance_.evaluate(t);      // Eq. 3
+    State xd = model::state_derivative_t<double>(params_, x, u);  // Eq. 1
+    if (disturbed) xd += disturbance_.evaluate(t);                // Eq. 3
     return xd;
   };
   State x = x_;
@@ -50,6 +52,7 @@ const State& ErkIntegrator::advance(const model::Input& u, double t1) {
       stats_.steps += 1;
       stats_.rhs_evals += 4;
     }
+    model::check_domain(x, u);
   } catch (const model::ModelDomainError& e) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "integration from t = %.6f s to %.6f s failed: ", t0, t1);

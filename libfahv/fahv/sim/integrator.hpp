@@ -14,6 +14,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -49,10 +50,12 @@ struct ErkSettings {
   int substeps = 2;  ///< RK4 steps per control period (step = period / substeps)
 };
 
-enum class IntegratorKind { kCvode, kErk };
+enum class IntegratorKind { kCvode, kErk, kArkodeErk };
 
-/// "cvode", "erk".
+/// "cvode", "erk", "arkode".
 std::string_view to_string(IntegratorKind kind);
+/// The kind a name (one of integrator_names()) stands for; nullopt for others.
+std::optional<IntegratorKind> parse_integrator(std::string_view name);
 /// The accepted names, for error messages.
 std::vector<std::string> integrator_names();
 

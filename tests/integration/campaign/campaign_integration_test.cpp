@@ -177,3 +177,46 @@ TEST(Campaign, BadOptionsAndFilesFailWithTheKeyAndWriteNothing) {
 }
 
 }  // namespace
+
+// The worst-case search on the real program (its path in summary.json) and the
+// plots: histograms, error against each multiplier, the worst flights re-flown.
+TEST(Campaign, WorstCaseSearchAndPlots) {
+  const auto d = fresh("worst_plots");
+  // The search starts from a linear fit over the 14 multipliers: more than 15 draws.
+  const fs::path file = campaign(d, 20, 3.0);
+  std::ofstream(file, std::ios::app) << "worst_case:\n  metric: max_abs_e_h_ft\n  budget: 4\n";
+  const int code = run({kBin, file.string(), "--gains", gains().string(), "--out",
+                        (d / "out").string(), "--quiet", "--jobs", "2"},
+                       d / "log.txt", 240);
+  ASSERT_EQ(code, 0) << read(d / "log.txt");
+  const fs::path dir = only_dir(d / "out");
+  const std::string json = read(dir / "summary.json");
+  const auto at = json.find("\"worst_case_search\": {");
+  ASSERT_NE(at, std::string::npos) << json;
+  EXPECT_NE(json.find("\"move\": \"start\"", at), std::string::npos) << json.substr(at, 400);
+  // 22 flights of the file (20 draws, 2 vertices) plus the search's, each once.
+  std::ifstream csv(dir / "runs.csv");
+  std::string line;
+  int rows = -1;  // the header
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_GT(rows, 22);
+  EXPECT_LE(rows, 22 + 4);
+  for (const char* kind : {"_histograms.png", "_eh_vs_multipliers.png", "_worst_flights.png"}) {
+    int found = 0;
+    for (const auto& e : fs::directory_iterator(dir / "plots")) {
+      const std::string name = e.path().filename().string();
+      if (name.size() < std::string(kind).size() ||
+          name.compare(name.size() - std::string(kind).size(), std::string::npos, kind) != 0) {
+        continue;
+      }
+      ++found;
+      const std::string png = read(e.path());
+      EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << name;
+      EXPECT_GT(png.size(), 5000u) << name << ": an empty plot?";
+    }
+    EXPECT_EQ(found, 1) << kind << " in " << (dir / "plots").string();
+  }
+  int traces = 0;
+  for (const auto& e : fs::directory_iterator(dir / "worst")) traces += e.is_regular_file();
+  EXPECT_EQ(traces, 3);
+}

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "fahv/sim/arkode_erk_integrator.hpp"
 #include "fahv/sim/plant_integrator.hpp"
 
 namespace fahv::sim {
@@ -95,6 +96,42 @@ TEST(ErkIntegrator, RejectsZeroSubstepsAndTimeGoingBackwards) {
   EXPECT_THROW(e.advance(pt.u, 1e-3), ModelDomainError);
 }
 
+// ARKODE's ERKStep with the same tableau and step: the same method, so the two
+// agree to rounding (not bit for bit: ARKODE sums the stages in its own order).
+TEST(ArkodeErkIntegrator, AgreesWithTheEigenRk4ToRounding) {
+  const VehicleParams p = load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml");
+  const Point pt = table1(p);
+  Disturbance d;
+  d.enabled = true;
+  d.terms[kV].amplitude_si = 5.0;
+  d.terms[kV].omega_rad_s = 1.0;
+  for (const int n : {1, 2}) {
+    ArkodeErkIntegrator ark(p, d, ErkSettings{n});
+    ErkIntegrator erk(p, d, ErkSettings{n});
+    const State a = fly(ark, pt), b = fly(erk, pt);
+    for (int i = 0; i < kNumStates; ++i) {
+      EXPECT_NEAR(a(i), b(i), 1e-12 * std::max(1.0, std::abs(b(i))))
+          << kStateNames[i] << " (substeps " << n << ")";
+    }
+    // Four fresh stages per sub-step: nothing reused across the input jumps.
+    EXPECT_EQ(ark.stats().steps, 500 * n);
+    EXPECT_EQ(ark.stats().rhs_evals, 4 * 500 * n);
+  }
+}
+
+TEST(ArkodeErkIntegrator, RejectsZeroSubstepsTimeGoingBackwardsAndBadPoints) {
+  const VehicleParams p = load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml");
+  EXPECT_THROW(ArkodeErkIntegrator(p, Disturbance{}, ErkSettings{0}), IntegrationError);
+  ArkodeErkIntegrator e(p, Disturbance{}, ErkSettings{1});
+  const Point pt = table1(p);
+  e.reset(1.0, pt.x);
+  EXPECT_THROW(e.advance(pt.u, 1.0), IntegrationError);
+  State bad = pt.x;
+  bad(kV) = -1.0;
+  e.reset(0.0, bad);
+  EXPECT_THROW(e.advance(pt.u, 1e-3), ModelDomainError);
+}
+
 TEST(ErkIntegrator, MadeByNameThroughTheInterface) {
   const VehicleParams p = load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml");
   IntegratorSettings s;
@@ -102,6 +139,14 @@ TEST(ErkIntegrator, MadeByNameThroughTheInterface) {
   EXPECT_NE(dynamic_cast<ErkIntegrator*>(make_integrator(p, Disturbance{}, s).get()), nullptr);
   s.kind = IntegratorKind::kCvode;
   EXPECT_NE(dynamic_cast<PlantIntegrator*>(make_integrator(p, Disturbance{}, s).get()), nullptr);
+  s.kind = IntegratorKind::kArkodeErk;
+  EXPECT_NE(dynamic_cast<ArkodeErkIntegrator*>(make_integrator(p, Disturbance{}, s).get()),
+            nullptr);
+  for (const auto& name : integrator_names()) {
+    ASSERT_TRUE(parse_integrator(name).has_value()) << name;
+    EXPECT_EQ(to_string(*parse_integrator(name)), name);
+  }
+  EXPECT_FALSE(parse_integrator("rk45").has_value());
 }
 
 }  // namespace
