@@ -1,6 +1,7 @@
 #include "controller_loop.hpp"
 
 #include "fahv/lockstep/message_conversion.hpp"
+#include "fahv/lockstep/node_cli.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/lockstep/plant_state_input.hpp"
@@ -16,9 +17,10 @@ namespace tn = transport::node;
 
 void run_controller_node(const NodeCommon& c) {
   const auto& cfg = c.config;
+  app::Watchdog watchdog = make_node_watchdog(std::string(tn::controller), c);  // outlives DDS
   run::ControllerProcess controller(cfg, c.gains);
 
-  transport::Participant participant(c.domain_id, std::string(tn::controller));
+  transport::Participant participant(c.domain_id, std::string(tn::controller), c.participant);
   // u_k to the plant on the lockstep lane; observers (ROS 2 tools) and the
   // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::Control> writer(participant, transport::Lane::lockstep);
@@ -33,9 +35,11 @@ void run_controller_node(const NodeCommon& c) {
                       {&state_reader, {std::string(tn::plant)}},
                       {&references.endpoint(), {std::string(tn::reference)}}},
                      cfg.loop.startup_timeout_s);
+  watchdog.arm();
 
   std::uint64_t expected = 0;
   for (;;) {
+    watchdog.beat(expected, "answered the state of step");
     const run::StateSample x = take_plant_state(guard, state_reader, expected);
     if (x.status != run::PlantStatus::kRunning) break;
     const run::ReferenceSample& r = references.take(guard, x.step);
@@ -54,8 +58,10 @@ void run_controller_node(const NodeCommon& c) {
     ++expected;
   }
   guard.disarm();
-  writer.wait_for_acknowledgments(std::chrono::seconds(2));
-  observers.finish(std::chrono::seconds(2));
+  watchdog.begin_teardown(app::kExitOk);  // bounds the shutdown from here
+  const ShutdownBudget budget;
+  writer.wait_for_acknowledgments(budget.left());
+  observers.finish(budget.left());
 }
 
 }  // namespace fahv::controller_node

@@ -23,12 +23,14 @@ int main(int argc, char** argv) {
     opt.common = fahv::lockstep::load_node_common(args);
     if (!outputs.trace_file.empty()) opt.trace_file = outputs.trace_file;
     opt.progress = !no_progress;
+    opt.on_summary = [&](const fahv::run::RunSummary& s) {
+      fahv::run::write_summary_files(s, outputs);
+      if (s.status != fahv::run::RunStatus::kFinished) {
+        std::fprintf(stderr, "plant_node: run %s: %s\n",
+                     std::string(fahv::run::to_string(s.status)).c_str(), s.reason.c_str());
+      }
+    };
     const auto s = fahv::plant_node::run_plant_node(opt);
-    fahv::run::write_summary_files(s, outputs);
-    if (s.status != fahv::run::RunStatus::kFinished) {
-      std::fprintf(stderr, "plant_node: run %s: %s\n",
-                   std::string(fahv::run::to_string(s.status)).c_str(), s.reason.c_str());
-    }
     return static_cast<int>(fahv::run::exit_code_of(s.status));
   });
 }

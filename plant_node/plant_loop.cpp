@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "fahv/lockstep/message_conversion.hpp"
+#include "fahv/lockstep/node_cli.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/lockstep/reference_window.hpp"
@@ -21,11 +22,12 @@ namespace tn = transport::node;
 run::RunSummary run_plant_node(const PlantNodeOptions& options) {
   const NodeCommon& c = options.common;
   const auto& cfg = c.config;
+  app::Watchdog watchdog = make_node_watchdog(std::string(tn::plant), c);  // outlives DDS
   run::PlantProcess plant(cfg, c.nominal, c.gains);
   std::optional<run::TraceWriter> trace;
   if (options.trace_file) trace.emplace(*options.trace_file);
 
-  transport::Participant participant(c.domain_id, std::string(tn::plant));
+  transport::Participant participant(c.domain_id, std::string(tn::plant), c.participant);
   // x_k to the controller on the lockstep lane; observers (ROS 2 tools) and the
   // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant,
@@ -50,6 +52,7 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
                       {&control_reader, {std::string(tn::controller)}},
                       {&references.endpoint(), {std::string(tn::reference)}}},
                      cfg.loop.startup_timeout_s);
+  watchdog.arm();
 
   run::SummaryAccumulator acc(cfg.controller.name, reference::case_name(cfg.reference.which),
                               cfg.loop.control_period_s);
@@ -72,6 +75,7 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
   publish(plant.current());
   for (;;) {
     const run::StateSample x = plant.current();
+    watchdog.beat(x.step, "published the state of step");
     if (plant.done()) {
       const run::ReferenceSample r = references.take(guard, x.step);
       acc.add(x, r);
@@ -105,12 +109,20 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
   guard.disarm();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  // Results first: the summary is written before any DDS entity is deleted;
+  // from here on the watchdog bounds the shutdown (acknowledgements and the
+  // deletion of the DDS entities).
+  run::RunSummary summary =
+      acc.finish(run::RunMode::kDistributed, plant.end_status(), plant.abort_reason(), wall);
+  trace.reset();  // closes the trace file
+  if (options.on_summary) options.on_summary(summary);
+  watchdog.begin_teardown(static_cast<int>(run::exit_code_of(summary.status)));
   // Let every reader acknowledge the last sample before the writers go away.
-  state_writer.wait_for_acknowledgments(std::chrono::seconds(2));
-  state_observers.finish(std::chrono::seconds(2));
-  clock_writer.wait_for_acknowledgments(std::chrono::seconds(2));
-
-  return acc.finish(run::RunMode::kDistributed, plant.end_status(), plant.abort_reason(), wall);
+  const ShutdownBudget budget;
+  state_writer.wait_for_acknowledgments(budget.left());
+  state_observers.finish(budget.left());
+  clock_writer.wait_for_acknowledgments(budget.left());
+  return summary;
 }
 
 }  // namespace fahv::plant_node

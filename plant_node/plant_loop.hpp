@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 
 #include "fahv/lockstep/node_common.hpp"
@@ -14,6 +15,9 @@ struct PlantNodeOptions {
   lockstep::NodeCommon common;
   std::optional<std::filesystem::path> trace_file;
   bool progress = true;
+  /// Called with the summary at the end of the run, before any DDS entity is
+  /// deleted (results are written first; the teardown is bounded).
+  std::function<void(const run::RunSummary&)> on_summary;
 };
 
 /// Flies the run; returns the summary (status finished or aborted). Throws

@@ -33,7 +33,9 @@
 #include <vector>
 
 #include "fahv/app/command_line.hpp"
+#include "fahv/app/watchdog.hpp"
 #include "fahv/recording/compression.hpp"
+#include "fahv/transport/network_cli.hpp"
 #include "fahv/transport/signals.hpp"
 #include "recorder.hpp"
 
@@ -86,6 +88,7 @@ int main(int argc, char** argv) {
                  "write the open chunk at least this often (wall seconds)")
       ->check(app::finite_range(0.001, 3600.0, "s"));
   cli.add_flag("--overwrite", options.mcap.overwrite, "replace an existing output file");
+  fahv::transport::add_flight_network_options(cli, options.participant);
   if (auto code = app::parse_command_line(cli, argc, argv)) return *code;
 
   return app::run_guarded("recorder_node", [&] {
@@ -100,6 +103,12 @@ int main(int argc, char** argv) {
       return static_cast<int>(app::kExitUsage);
     }
     for (const auto& t : topics) recorder->add_topic_argument(t);
-    return recorder->run();
+    // The file is complete when run() returns; deleting the DDS entities after
+    // it is bounded (app/watchdog.hpp: never armed, teardown grace 3 s).
+    app::Watchdog watchdog("recorder_node", std::chrono::hours(24), std::chrono::seconds(3));
+    const int code = recorder->run();
+    watchdog.begin_teardown(code);
+    recorder.reset();
+    return code;
   });
 }

@@ -34,7 +34,7 @@ Duration seconds(double s) {
 
 Recorder::Recorder(const RecorderOptions& options)
     : writer_(options.out, options.mcap),
-      participant_(options.domain, std::string(tr::node::recorder)),
+      participant_(options.domain, std::string(tr::node::recorder), options.participant),
       discovery_(participant_),
       // Where the run's final state shows; the offset follows the .msg, so a
       // changed PlantState layout cannot silently break the end detection.

@@ -27,6 +27,7 @@ struct RecorderOptions {
   recording::McapWriterOptions mcap;
   double grace_s = 1.0;
   double flush_period_s = 0.5;
+  transport::ParticipantOptions participant;  // flight id, namespace, network
 };
 
 class Recorder {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fahv/lockstep/message_conversion.hpp"
+#include "fahv/lockstep/node_cli.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/transport/endpoint.hpp"
@@ -24,7 +25,8 @@ void run_reference_node(const NodeCommon& c) {
   const std::uint64_t last_step = cfg.loop.num_steps();
   const std::uint64_t lookahead = cfg.loop.reference_lookahead_steps();
 
-  transport::Participant participant(c.domain_id, std::string(tn::reference));
+  app::Watchdog watchdog = make_node_watchdog(std::string(tn::reference), c);  // outlives DDS
+  transport::Participant participant(c.domain_id, std::string(tn::reference), c.participant);
   // The batch feed carries the window to the plant, the controller and the
   // recorder (one message per burst of up to 64 steps); ROS 2 tools get the
   // per-step copy on /fahv/reference.
@@ -38,6 +40,7 @@ void run_reference_node(const NodeCommon& c) {
   guard.wait_matched(
       {{&feeds.batch_endpoint(), window_readers}, {&clock_reader, {std::string(tn::plant)}}},
       cfg.loop.startup_timeout_s);
+  watchdog.arm();
 
   // The reference is open loop (it depends on t only), so it can run ahead of
   // the plant: r_0 .. r_W now, then on each /clock tick t_k up to r_{k+W}
@@ -57,6 +60,7 @@ void run_reference_node(const NodeCommon& c) {
   for (;;) {
     // The run ends at the last tick, or earlier when the plant ends it
     // (aborted: it reports why) and leaves.
+    watchdog.beat(published, "published the reference up to step");
     const auto tick = guard.take_unless_ended(clock_reader, "/clock tick", plant, plant);
     if (!tick) break;
     const double t = lockstep::to_seconds(tick->clock());
@@ -66,7 +70,8 @@ void run_reference_node(const NodeCommon& c) {
     publish_up_to(k + lookahead);
   }
   guard.disarm();
-  feeds.finish(std::chrono::seconds(2));
+  watchdog.begin_teardown(app::kExitOk);  // bounds the shutdown from here
+  feeds.finish(ShutdownBudget().left());
 }
 
 }  // namespace fahv::reference_node

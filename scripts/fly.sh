@@ -5,6 +5,14 @@
 #
 #   scripts/fly.sh case1|case2 [--controller asmc|baseline] [--config FILE]
 #                  [--domain N] [--out DIR] [--horizon S] [--no-record] [--no-plots] [--trace]
+#                  [--flight-id ID] [--namespaced] [--peers HOST[,HOST...]]
+#                  [--discovery-server ADDR[:PORT]] [--multicast] [--only NODE[,NODE...]]
+#
+# A flight is local to this host by default (loopback only, no multicast);
+# --peers / --discovery-server / --multicast reach other hosts (README
+# "Flights across hosts"). Every flight has an id (--flight-id, else one made
+# here): nodes match only peers of the same flight. --only starts a subset of
+# the nodes (the others run on another host with the same --flight-id).
 #
 # Synthesis runs first when the gains are missing or stale (their recorded input
 # hashes differ from the vehicle and design files). A process that fails makes
@@ -18,10 +26,11 @@ build="${FAHV_BUILD_DIR:-$repo/build}"
 FAHV_EXIT_USAGE=2  # until the table is read below (fahv_config may not be built yet)
 say() { printf 'fly: %s\n' "$*"; }
 die() { printf 'fly: error: %s\n' "$*" >&2; exit "$FAHV_EXIT_USAGE"; }
-usage() { sed -n '6,7p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '6,9p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 case_name="" controller="" config="$repo/config/sim.yaml" domain="${ROS_DOMAIN_ID:-0}"
 out="" horizon="" record=1 plots=1 trace=0
+flight_id="" namespaced=0 peers=() discovery_server="" multicast=0 only=""
 while (($#)); do
   case "$1" in
     case1|case2) case_name="$1" ;;
@@ -33,6 +42,12 @@ while (($#)); do
     --no-record) record=0 ;;
     --no-plots) plots=0 ;;
     --trace) trace=1 ;;  # full-precision per-step CSV from the plant (~260 MB for 300 s)
+    --flight-id) flight_id="${2:?--flight-id needs an id}"; shift ;;
+    --namespaced) namespaced=1 ;;
+    --peers) IFS=',' read -r -a more <<< "${2:?--peers needs HOST[,HOST...]}"; peers+=("${more[@]}"); shift ;;
+    --discovery-server) discovery_server="${2:?--discovery-server needs ADDR[:PORT]}"; shift ;;
+    --multicast) multicast=1 ;;
+    --only) only="${2:?--only needs NODE[,NODE...]}"; shift ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument '$1'" ;;
   esac
@@ -41,6 +56,21 @@ done
 [[ -n "$case_name" ]] || { usage >&2; die "name the case: case1 or case2"; }
 [[ -f "$config" ]] || die "configuration file '$config' does not exist"
 [[ "$domain" =~ ^[0-9]+$ ]] && ((domain <= 232)) || die "--domain '$domain': expected 0..232"
+# A flight id: a ROS 2 name token (letters, digits, '_'; a letter first), unique per flight.
+if [[ -z "$flight_id" ]]; then
+  flight_id="f$(date -u +%Y%m%d%H%M%S)_$$_$RANDOM"
+fi
+[[ "$flight_id" =~ ^[A-Za-z][A-Za-z0-9_]{0,39}$ ]] ||
+  die "--flight-id '$flight_id': expected 1-40 letters, digits or '_', starting with a letter"
+wanted() {  # wanted NODE: is NODE started here (--only)?
+  [[ -z "$only" ]] || [[ ",$only," == *",$1,"* ]]
+}
+if [[ -n "$only" ]]; then
+  for n in ${only//,/ }; do
+    [[ "$n" =~ ^(plant_node|reference_node|controller_node|recorder_node)$ ]] ||
+      die "--only '$n': expected plant_node, reference_node, controller_node or recorder_node"
+  done
+fi
 for exe in plant_node/plant_node reference_node/reference_node controller_node/controller_node \
            synthesis_tool/synthesis_tool tools/config/fahv_config; do
   [[ -x "$build/$exe" ]] || die "$build/$exe is missing: run scripts/setup.sh first"
@@ -94,19 +124,39 @@ fi
 cp "$cache" "$out/gains.yaml"
 
 # --- the processes ------------------------------------------------------------
-declare -A pid_name=()
+# Supervision: a process that exits with an error, dies of a signal or stays
+# stopped (SIGSTOP, state T) for kFrozenAfter ends the flight; the launcher
+# names it ("frozen", "killed by signal N", "exited with code N"). Whoever is
+# left gets SIGTERM once the survivors had kStopGrace to notice, and SIGKILL
+# kKillGrace later, named as hung. Nothing waits forever.
+kFrozenAfter=1.0 kStopGrace=3.0 kKillGrace=2.0
+declare -A pid_name=() exit_code=() frozen_since=() term_sent=()
 pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
-  sleep 0.5
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done
+now() { date +%s.%N; }
+later() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a >= b) }'; }   # later A B: A >= B
+plus() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a + b }'; }
+state_of() { local s; s="$(cat "/proc/$1/stat" 2>/dev/null)" || return 1; s="${s##*) }"; printf '%s' "${s%% *}"; }
+alive() { [[ -z "${exit_code[$1]:-}" ]] && kill -0 "$1" 2>/dev/null; }
+cleanup() {  # stop everything now (Ctrl-C)
+  for p in "${pids[@]}"; do alive "$p" && kill -TERM "$p" 2>/dev/null; done
+  local until; until="$(plus "$(now)" 1.0)"
+  while ! later "$(now)" "$until"; do
+    local any=0; for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && any=1; done
+    ((any)) || break; sleep 0.05
+  done
+  for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && kill -KILL "$p" 2>/dev/null; done
   wait 2>/dev/null
 }
 interrupted=0
 trap 'interrupted=1; say "interrupted: stopping every node"; cleanup; exit "$FAHV_EXIT_INTERRUPTED"' INT TERM
 
+net=(--flight-id "$flight_id")
+((namespaced)) && net+=(--namespaced)
+((${#peers[@]})) && net+=(--peers "${peers[@]}")
+[[ -n "$discovery_server" ]] && net+=(--discovery-server "$discovery_server")
+((multicast)) && net+=(--multicast)
 common=(--config "$run_config" --gains "$out/gains.yaml" --domain "$domain" --case "$case_name"
-        --controller "$controller")
+        --controller "$controller" "${net[@]}")
 [[ -n "$horizon" ]] && common+=(--horizon "$horizon")
 ((record)) && common+=(--with-recorder)
 
@@ -117,51 +167,110 @@ start() {  # start NAME CMD...: in the background, output to logs/NAME.log
 }
 
 say "run folder $out"
-say "flying $case_name with $controller on DDS domain $domain"
-t0=$(date +%s.%N)
-if ((record)); then
-  start recorder_node "$recorder" --domain "$domain" --out "$out/recording.mcap"
+say "flying $case_name with $controller on DDS domain $domain, flight $flight_id"
+if [[ -z "$discovery_server" && ${#peers[@]} -eq 0 && $multicast -eq 0 ]]; then
+  say "network: this host only (loopback, no multicast)"
+else
+  say "network:${peers[*]:+ peers ${peers[*]}}${discovery_server:+ discovery server $discovery_server}$( ((multicast)) && printf ' multicast')"
 fi
-start reference_node "$build/reference_node/reference_node" "${common[@]}"
-start controller_node "$build/controller_node/controller_node" "${common[@]}"
-# The plant's progress lines go to the terminal and to its log.
-plant_extra=()
-((trace)) && plant_extra=(--trace "$out/trace.csv")
-"$build/plant_node/plant_node" "${common[@]}" --summary-json "$out/summary.json" \
-  --summary-txt "$out/summary.txt" "${plant_extra[@]}" \
-  > >(tee "$out/logs/plant_node.log") 2>&1 &
-pids+=($!); pid_name[$!]="plant_node"
+t0=$(now)
+if ((record)) && wanted recorder_node; then
+  start recorder_node "$recorder" --domain "$domain" --out "$out/recording.mcap" "${net[@]}"
+fi
+wanted reference_node && start reference_node "$build/reference_node/reference_node" "${common[@]}"
+wanted controller_node && start controller_node "$build/controller_node/controller_node" "${common[@]}"
+if wanted plant_node; then
+  # The plant's progress lines go to the terminal and to its log.
+  plant_extra=()
+  ((trace)) && plant_extra=(--trace "$out/trace.csv")
+  "$build/plant_node/plant_node" "${common[@]}" --summary-json "$out/summary.json" \
+    --summary-txt "$out/summary.txt" "${plant_extra[@]}" \
+    > >(tee "$out/logs/plant_node.log") 2>&1 &
+  pids+=($!); pid_name[$!]="plant_node"
+fi
+((${#pids[@]})) || die "--only '$only' starts no node"
 
-failed="" failed_code=0 stop_at=""
-declare -A exit_code=()
+failed="" failed_code=0 failed_why="" stop_at="" kill_at="" plant_done_at=""
+fail() {  # fail NAME CODE WHY: the first failure names the flight's end
+  [[ -n "$failed" ]] && return
+  failed="$1" failed_code="$2" failed_why="$3"
+  say "$1 $3: stopping the flight"
+  stop_at="$(plus "$(now)" "$kStopGrace")"
+}
 while :; do
-  alive=0
+  any_alive=0
+  t="$(now)"
   for p in "${pids[@]}"; do
     [[ -n "${exit_code[$p]:-}" ]] && continue
-    if kill -0 "$p" 2>/dev/null; then alive=1; continue; fi
+    st="$(state_of "$p")"
+    if [[ -n "$st" && "$st" != Z ]]; then
+      any_alive=1
+      if [[ "$st" == T || "$st" == t ]]; then
+        [[ -n "${frozen_since[$p]:-}" ]] || frozen_since[$p]="$t"
+        if later "$t" "$(plus "${frozen_since[$p]}" "$kFrozenAfter")"; then
+          # A stopped process never exits by itself: it is the cause.
+          fail "${pid_name[$p]}" "$FAHV_EXIT_PEER_LOST" "(pid $p) is frozen (stopped, state T, for ${kFrozenAfter} s)"
+          kill -KILL "$p" 2>/dev/null
+        fi
+      else
+        unset "frozen_since[$p]"
+      fi
+      continue
+    fi
     wait "$p"; code=$?
     exit_code[$p]=$code
-    if ((code != 0)) && [[ -z "$failed" ]]; then
-      failed="${pid_name[$p]}" failed_code=$code
-      # The others notice a lost peer within 2 s; stop whoever is left after 5 s.
-      stop_at=$(( $(date +%s) + 5 ))
+    [[ "${pid_name[$p]}" == plant_node ]] && plant_done_at="$t"
+    if ((code != 0)); then
+      if [[ -n "${frozen_since[$p]:-}" ]]; then
+        :  # killed here because it was frozen
+      elif ((code > 128 && code != FAHV_EXIT_INTERRUPTED)); then
+        fail "${pid_name[$p]}" "$code" "(pid $p) crashed or was killed (signal $((code - 128)))"
+      elif ((code == FAHV_EXIT_PEER_LOST)) && [[ -z "$failed" ]]; then
+        # It reacted to another process: give a crash or a freeze there the
+        # time to show (the others' leases expire within ~1 s) before blaming it.
+        [[ -n "${lost_at:-}" ]] || lost_at="$(plus "$t" 1.2)" lost_name="${pid_name[$p]}" lost_pid="$p"
+      elif [[ -z "${term_sent[$p]:-}" ]]; then
+        fail "${pid_name[$p]}" "$code" "(pid $p) exited with code $code"
+      fi
     fi
   done
-  ((alive)) || break
-  if [[ -n "$stop_at" ]] && (( $(date +%s) >= stop_at )); then
-    for p in "${pids[@]}"; do [[ -n "${exit_code[$p]:-}" ]] || kill -TERM "$p" 2>/dev/null; done
-    stop_at=$(( $(date +%s) + 2 ))
+  ((any_alive)) || break
+  if [[ -n "${lost_at:-}" && -z "$failed" ]] && later "$t" "$lost_at"; then
+    fail "$lost_name" "$FAHV_EXIT_PEER_LOST" "(pid $lost_pid) lost a peer (exit code $FAHV_EXIT_PEER_LOST)"
+  fi
+  # After a normal end of the plant, the others have kStopGrace to leave.
+  if [[ -z "$failed" && -n "$plant_done_at" && -z "$stop_at" ]]; then
+    stop_at="$(plus "$plant_done_at" "$kStopGrace")"
+  fi
+  if [[ -n "$stop_at" && -z "$kill_at" ]] && later "$t" "$stop_at"; then
+    for p in "${pids[@]}"; do
+      if alive "$p"; then
+        say "${pid_name[$p]} (pid $p) did not stop by itself within ${kStopGrace} s: SIGTERM"
+        term_sent[$p]=1; kill -TERM "$p" 2>/dev/null
+      fi
+    done
+    kill_at="$(plus "$t" "$kKillGrace")"
+  fi
+  if [[ -n "$kill_at" ]] && later "$t" "$kill_at"; then
+    for p in "${pids[@]}"; do
+      if alive "$p"; then
+        say "${pid_name[$p]} (pid $p) hung: still running ${kKillGrace} s after SIGTERM: SIGKILL"
+        [[ -n "$failed" ]] || failed="${pid_name[$p]}" failed_code="$FAHV_EXIT_PEER_LOST" failed_why="(pid $p) hung at shutdown"
+        kill -KILL "$p" 2>/dev/null
+      fi
+    done
+    kill_at="$(plus "$t" 3600)"
   fi
   sleep 0.1
 done
-t1=$(date +%s.%N)
+t1=$(now)
 trap - INT TERM
 
 if [[ -n "$failed" ]]; then
-  say "FAILED: $failed exited with code $failed_code; last lines of its log:"
+  say "FAILED: $failed $failed_why (exit code $failed_code); last lines of its log:"
   tail -5 "$out/logs/$failed.log" | sed 's/^/  /' >&2
   for n in plant_node reference_node controller_node recorder_node; do
-    [[ -f "$out/logs/$n.log" && "$n" != "$failed" ]] && grep -m1 -E "lost|missing|silent|error" "$out/logs/$n.log" | sed "s/^/  /"
+    [[ -f "$out/logs/$n.log" && "$n" != "$failed" ]] && grep -m1 -E "lost|missing|silent|error|intruder|watchdog" "$out/logs/$n.log" | sed "s/^/  /"
   done
 fi
 

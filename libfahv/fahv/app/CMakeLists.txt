@@ -1,5 +1,5 @@
 # app: what every program shares around main(): the exit-code table, command
 # line parsing mapped onto it, the ROS_DOMAIN_ID default.
 fahv_add_module(app
-  SOURCES command_line.cpp
-  DEPS fahv::config fahv_cli11)
+  SOURCES command_line.cpp watchdog.cpp
+  DEPS fahv::config fahv_cli11 Threads::Threads)

@@ -1,10 +1,12 @@
 #include "fahv/lockstep/node_cli.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "fahv/app/command_line.hpp"
 #include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/transport/signals.hpp"
+#include "fahv/transport/network_cli.hpp"
 #include "fahv/transport/topics.hpp"
 
 namespace fahv::lockstep {
@@ -14,12 +16,19 @@ void add_node_options(CLI::App& app, NodeArgs& args, const std::string& default_
   app::add_domain_option(app, args.domain_id);
   app.add_flag("--with-recorder", args.with_recorder,
                "wait for recorder_node to match every topic before step 0");
+  transport::add_flight_network_options(app, args.participant);
 }
 
 NodeCommon load_node_common(const NodeArgs& args) {
   NodeCommon c;
   static_cast<run::FlightInputs&>(c) = run::load_flight_inputs(args.flight);
   c.domain_id = args.domain_id;
+  c.participant = args.participant;
+  try {
+    transport::check_network(c.participant.network);
+  } catch (const std::invalid_argument& e) {
+    throw LockstepError(std::string("usage error: ") + e.what(), app::kExitUsage);
+  }
   if (args.with_recorder) c.extra_subscribers.emplace_back(transport::node::recorder);
   return c;
 }
@@ -31,9 +40,16 @@ int run_node_main(const std::string& node, const std::function<int()>& body) {
       return body();
     } catch (const LockstepError& e) {
       std::fprintf(stderr, "%s\n", e.what());
+      app::Watchdog::message_printed();
       return e.exit_code();
     }
   });
+}
+
+app::Watchdog make_node_watchdog(const std::string& node, const NodeCommon& common) {
+  const auto stall = std::chrono::milliseconds(
+      static_cast<std::int64_t>(std::llround(common.config.loop.peer_timeout_s * 1000.0)) + 500);
+  return app::Watchdog(node, stall, kTeardownGrace);
 }
 
 }  // namespace fahv::lockstep

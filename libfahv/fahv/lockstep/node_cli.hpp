@@ -3,9 +3,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
 #include <functional>
 #include <string>
 
+#include "fahv/app/watchdog.hpp"
 #include "fahv/lockstep/node_common.hpp"
 
 namespace fahv::lockstep {
@@ -14,9 +17,11 @@ struct NodeArgs {
   run::FlightArgs flight;
   int domain_id = 0;
   bool with_recorder = false;
+  transport::ParticipantOptions participant;
 };
 
-/// The flight options (run/flight_inputs.hpp), --domain and --with-recorder.
+/// The flight options (run/flight_inputs.hpp), --domain, --with-recorder and
+/// the flight and network options (transport/network_cli.hpp).
 void add_node_options(CLI::App& app, NodeArgs& args, const std::string& default_config);
 /// Loads everything; throws config::ConfigError naming the file and key.
 NodeCommon load_node_common(const NodeArgs& args);
@@ -26,5 +31,27 @@ NodeCommon load_node_common(const NodeArgs& args);
 /// body's own on success, LockstepError's, kExitUsage for a configuration
 /// error, kExitInternal for anything else.
 int run_node_main(const std::string& node, const std::function<int()>& body);
+
+/// The watchdog of a lockstep node's loop (app/watchdog.hpp): stall timeout
+/// = the peer timeout plus half a second (a silent peer is reported by the
+/// peer guard first), teardown grace kTeardownGrace.
+inline constexpr std::chrono::milliseconds kTeardownGrace{3000};
+app::Watchdog make_node_watchdog(const std::string& node, const NodeCommon& common);
+
+/// At the end of a run, the waits for the readers' acknowledgements of the
+/// last samples share this budget (a slow observer cannot hold a node past
+/// its teardown grace; the DDS deletion gets the rest).
+class ShutdownBudget {
+ public:
+  static constexpr std::chrono::milliseconds kBudget{1500};
+  std::chrono::milliseconds left() const {
+    const auto d = std::chrono::duration_cast<std::chrono::milliseconds>(
+        end_ - std::chrono::steady_clock::now());
+    return std::max(d, std::chrono::milliseconds(1));
+  }
+
+ private:
+  std::chrono::steady_clock::time_point end_ = std::chrono::steady_clock::now() + kBudget;
+};
 
 }  // namespace fahv::lockstep

@@ -20,11 +20,14 @@
 #include <vector>
 
 #include "fahv/run/flight_inputs.hpp"
+#include "fahv/transport/participant.hpp"
 
 namespace fahv::lockstep {
 
 struct NodeCommon : run::FlightInputs {
   int domain_id = 0;
+  /// Flight id, namespace, network (--flight-id, --namespaced, --peers, ...).
+  transport::ParticipantOptions participant;
   /// Extra subscribers every writer must match before step 0 (e.g. recorder_node).
   std::vector<std::string> extra_subscribers;
 };

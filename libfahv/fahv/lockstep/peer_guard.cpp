@@ -52,6 +52,9 @@ bool PeerGuard::ended_by(const std::string& peer) const {
 
 void PeerGuard::check() const {
   if (!armed_) return;
+  if (participant_.core()->intruded()) {
+    throw LockstepError(name_ + ": " + participant_.core()->intruder(), app::kExitPeerLost);
+  }
   std::lock_guard lock(lost_->mutex);
   auto join = [](const std::vector<std::string>& v) {
     std::string out;
@@ -82,6 +85,7 @@ void PeerGuard::wait_matched(const std::vector<Need>& needs, double timeout_s) c
   }
   if (!met)
     throw LockstepError(name_ + ": interrupted while waiting for peers", app::kExitInterrupted);
+  check();
 }
 
 }  // namespace fahv::lockstep

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fahv/app/exit_codes.hpp"
+#include "fahv/app/watchdog.hpp"
 #include "fahv/transport/endpoint.hpp"
 #include "fahv/transport/participant.hpp"
 #include "fahv/transport/signals.hpp"
@@ -25,8 +26,12 @@ namespace fahv::lockstep {
 
 class LockstepError : public std::runtime_error {
  public:
+  // The flight is over: the node's watchdog (if any) bounds the teardown that
+  // follows (the DDS entities are deleted while this unwinds).
   LockstepError(const std::string& what, int exit_code)
-      : std::runtime_error(what), exit_code_(exit_code) {}
+      : std::runtime_error(what), exit_code_(exit_code) {
+    if (app::Watchdog* w = app::Watchdog::active()) w->begin_teardown(exit_code, what);
+  }
   int exit_code() const { return exit_code_; }
 
  private:
@@ -43,7 +48,9 @@ class PeerGuard {
   /// Blocks until every need is met; throws LockstepError(app::kExitPeerLost) naming the
   /// missing peers per topic after `timeout_s`, or app::kExitInterrupted on a signal.
   void wait_matched(const std::vector<Need>& needs, double timeout_s) const;
-  /// Throws LockstepError(app::kExitPeerLost) if one of the peers was lost.
+  /// Throws LockstepError(app::kExitPeerLost) if one of the peers was lost, or
+  /// an intruder (a second publisher of a topic of this flight, a second
+  /// reader on its lockstep lane) was matched.
   void check() const;
   /// Stop watching (after the last step, peers leave normally).
   void disarm() { armed_ = false; }
@@ -89,7 +96,11 @@ class PeerGuard {
     for (;;) {
       const auto slice =
           std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
-      if (reader.wait_take(out, slice)) return out;
+      if (intruded()) check();  // one atomic load per sample: an intruder stops the flight at once
+      if (reader.wait_take(out, slice)) {
+        if (intruded()) check();
+        return out;
+      }
       if (transport::stop_requested()) {
         throw LockstepError(name_ + ": interrupted while waiting for " + describe(what),
                             app::kExitInterrupted);
@@ -103,6 +114,7 @@ class PeerGuard {
       }
     }
   }
+  bool intruded() const { return armed_ && participant_.core()->intruded(); }
   /// `peer` left cleanly, nobody dropped, and the grace period has passed.
   bool ended_by(const std::string& peer) const;
   struct Lost {

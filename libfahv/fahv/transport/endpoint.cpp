@@ -38,10 +38,28 @@ std::vector<rtps::GuidPrefix_t> MatchSet::participants() const {
 }
 
 EndpointCore::EndpointCore(std::shared_ptr<ParticipantCore> participant, std::string topic_name,
-                           bool is_reader)
+                           bool is_reader, bool exclusive)
     : participant_(std::move(participant)),
       topic_name_(std::move(topic_name)),
-      is_reader_(is_reader) {}
+      is_reader_(is_reader),
+      exclusive_(exclusive) {}
+
+void EndpointCore::on_match(const rtps::GUID_t& remote, int current_count_change) {
+  matches_.update(remote, current_count_change);
+  if (!exclusive_ || current_count_change <= 0) return;
+  std::set<rtps::GuidPrefix_t> others;
+  for (const auto& p : matches_.participants()) {
+    if (p != remote.guidPrefix) others.insert(p);
+  }
+  if (others.empty()) return;
+  participant_->report_intruder(
+      "intruder: a second " +
+      std::string(is_reader_ ? "publisher of " : "subscriber on the lockstep lane of ") +
+      participant_->flight_topic_name(topic_name_) + " in flight " + participant_->flight_id() +
+      ": " + participant_->describe_peer(remote.guidPrefix) + "; the flight's " +
+      (is_reader_ ? "publisher" : "subscriber") + " is " +
+      participant_->describe_peer(*others.begin()) + "; stopping the flight");
+}
 
 std::vector<std::string> EndpointCore::matched_peers() const {
   std::set<std::string> names;
@@ -71,13 +89,13 @@ void warn_incompatible_qos(const ParticipantCore& p, const std::string& topic, b
 
 class WriterCore::Listener : public dds::DataWriterListener {
  public:
-  Listener(MatchSet& matches, const ParticipantCore& participant, const std::string& topic)
-      : matches_(matches), participant_(participant), topic_(topic) {}
+  Listener(EndpointCore& endpoint, const ParticipantCore& participant, const std::string& topic)
+      : endpoint_(endpoint), participant_(participant), topic_(topic) {}
 
   void on_publication_matched(dds::DataWriter*,
                               const dds::PublicationMatchedStatus& status) override {
-    matches_.update(rtps::iHandle2GUID(status.last_subscription_handle),
-                    status.current_count_change);
+    endpoint_.on_match(rtps::iHandle2GUID(status.last_subscription_handle),
+                       status.current_count_change);
   }
   void on_offered_incompatible_qos(dds::DataWriter*,
                                    const dds::OfferedIncompatibleQosStatus& status) override {
@@ -85,15 +103,16 @@ class WriterCore::Listener : public dds::DataWriterListener {
   }
 
  private:
-  MatchSet& matches_;
+  EndpointCore& endpoint_;
   const ParticipantCore& participant_;
   const std::string& topic_;
 };
 
 WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
                        std::string_view type_name, QosProfile profile, Lane lane)
-    : EndpointCore(std::move(participant), std::string(topic_name), false),
-      listener_(std::make_unique<Listener>(matches_, *participant_, topic_name_)),
+    : EndpointCore(std::move(participant), std::string(topic_name), false,
+                   lane == Lane::lockstep),
+      listener_(std::make_unique<Listener>(*this, *participant_, topic_name_)),
       lane_(lane) {
   dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
   dds::StatusMask mask = dds::StatusMask::publication_matched()
@@ -141,15 +160,18 @@ bool WriterCore::wait_for_acknowledgments(std::chrono::milliseconds timeout) {
 
 class ReaderCore::Listener : public dds::DataReaderListener {
  public:
-  Listener(MatchSet& matches, const ParticipantCore& participant, const std::string& topic,
+  Listener(EndpointCore& endpoint, const ParticipantCore& participant, const std::string& topic,
            std::function<void(dds::DataReader&)> on_data)
-      : matches_(matches), participant_(participant), topic_(topic), on_data_(std::move(on_data)) {}
+      : endpoint_(endpoint),
+        participant_(participant),
+        topic_(topic),
+        on_data_(std::move(on_data)) {}
 
   void on_data_available(dds::DataReader* reader) override { on_data_(*reader); }
   void on_subscription_matched(dds::DataReader*,
                                const dds::SubscriptionMatchedStatus& status) override {
-    matches_.update(rtps::iHandle2GUID(status.last_publication_handle),
-                    status.current_count_change);
+    endpoint_.on_match(rtps::iHandle2GUID(status.last_publication_handle),
+                       status.current_count_change);
   }
   void on_requested_incompatible_qos(dds::DataReader*,
                                      const dds::RequestedIncompatibleQosStatus& status) override {
@@ -162,7 +184,7 @@ class ReaderCore::Listener : public dds::DataReaderListener {
   }
 
  private:
-  MatchSet& matches_;
+  EndpointCore& endpoint_;
   const ParticipantCore& participant_;
   const std::string& topic_;
   std::function<void(dds::DataReader&)> on_data_;
@@ -170,10 +192,10 @@ class ReaderCore::Listener : public dds::DataReaderListener {
 
 ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
                        std::string_view type_name, QosProfile profile,
-                       std::function<void(dds::DataReader&)> on_data, Lane lane)
-    : EndpointCore(std::move(participant), std::string(topic_name), true),
+                       std::function<void(dds::DataReader&)> on_data, Lane lane, bool exclusive)
+    : EndpointCore(std::move(participant), std::string(topic_name), true, exclusive),
       listener_(
-          std::make_unique<Listener>(matches_, *participant_, topic_name_, std::move(on_data))),
+          std::make_unique<Listener>(*this, *participant_, topic_name_, std::move(on_data))),
       lane_(lane) {
   dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
   dds::StatusMask mask = dds::StatusMask::data_available()

@@ -44,7 +44,7 @@ class MatchSet {
 class EndpointCore {
  public:
   EndpointCore(std::shared_ptr<ParticipantCore> participant, std::string topic_name,
-               bool is_reader);
+               bool is_reader, bool exclusive = false);
   virtual ~EndpointCore() = default;
   EndpointCore(const EndpointCore&) = delete;
   EndpointCore& operator=(const EndpointCore&) = delete;
@@ -54,11 +54,15 @@ class EndpointCore {
   std::size_t matched_count() const { return matches_.count(); }
   std::vector<std::string> matched_peers() const;
   ParticipantCore& participant() const { return *participant_; }
+  // Called by the listener on every match change: with an exclusive endpoint,
+  // a second remote participant matched is reported as an intruder.
+  void on_match(const eprosima::fastrtps::rtps::GUID_t& remote, int current_count_change);
 
  protected:
   std::shared_ptr<ParticipantCore> participant_;  // outlives the DDS entity
   std::string topic_name_;
   bool is_reader_;
+  bool exclusive_;  // one remote participant only (single publisher / lockstep-lane reader)
   MatchSet matches_;
 };
 
@@ -86,7 +90,7 @@ class ReaderCore final : public EndpointCore {
   ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
              std::string_view type_name, QosProfile profile,
              std::function<void(eprosima::fastdds::dds::DataReader&)> on_data,
-             Lane lane = Lane::observable);
+             Lane lane = Lane::observable, bool exclusive = false);
   ~ReaderCore() override;
 
  private:
@@ -148,17 +152,21 @@ class Reader final : public Endpoint {
  public:
   using Clock = std::chrono::steady_clock;
 
+  // A reader of the fahvsim topic of T: that topic has one publisher (its
+  // node), so a second remote publisher is reported as an intruder
+  // (ParticipantCore::report_intruder).
   explicit Reader(Participant& participant, Lane lane = Lane::observable)
-      : Reader(participant, MessageTraits<T>::topic.dds_name, MessageTraits<T>::topic.qos, lane) {
+      : Reader(participant, MessageTraits<T>::topic.dds_name, MessageTraits<T>::topic.qos, lane,
+               true) {
     expected_peers_ = {std::string(MessageTraits<T>::topic.publisher)};
   }
   Reader(Participant& participant, std::string_view dds_topic_name, QosProfile profile,
-         Lane lane = Lane::observable)
+         Lane lane = Lane::observable, bool exclusive = false)
       : queue_(std::make_unique<Queue>()) {
     Queue* q = queue_.get();
     core_ = std::make_unique<detail::ReaderCore>(
         participant.core(), dds_topic_name, PubSubType().getName(), profile,
-        [q](eprosima::fastdds::dds::DataReader& r) { q->take_all(r); }, lane);
+        [q](eprosima::fastdds::dds::DataReader& r) { q->take_all(r); }, lane, exclusive);
   }
   ~Reader() override { core_.reset(); }  // stop the listener before the queue goes
   Reader(Reader&&) noexcept = default;

@@ -1,8 +1,10 @@
 #include "fahv/transport/participant.hpp"
 
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
@@ -54,6 +56,39 @@ std::string where(const std::string& node, int domain) {
   return "node " + node + " (DDS domain " + std::to_string(domain) + ")";
 }
 
+std::string host_name() {
+  char buf[256] = {};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "?";
+  return buf;
+}
+
+// "fahvsim/1 flight=ID host=HOST pid=PID": what a fahvsim participant says of itself.
+constexpr std::string_view kUserDataTag = "fahvsim/1";
+std::string user_data_text(const std::string& flight) {
+  return std::string(kUserDataTag) + " flight=" + flight + " host=" + host_name() +
+         " pid=" + std::to_string(::getpid());
+}
+
+template <class Bytes>
+PeerIdentity identity_of(std::string name, const Bytes& user_data, std::string prefix) {
+  PeerIdentity id;
+  id.name = std::move(name);
+  id.guid_prefix = std::move(prefix);
+  const std::string text(user_data.begin(), user_data.end());
+  if (!text.starts_with(kUserDataTag)) return id;  // not a fahvsim participant
+  std::istringstream in(text.substr(kUserDataTag.size()));
+  std::string field;
+  while (in >> field) {
+    const auto eq = field.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = field.substr(0, eq), value = field.substr(eq + 1);
+    if (key == "flight") id.flight = value;
+    if (key == "host") id.host = value;
+    if (key == "pid") id.pid = std::strtol(value.c_str(), nullptr, 10);
+  }
+  return id;
+}
+
 }  // namespace
 
 class ParticipantCore::Listener : public dds::DomainParticipantListener {
@@ -63,16 +98,21 @@ class ParticipantCore::Listener : public dds::DomainParticipantListener {
   void on_participant_discovery(dds::DomainParticipant*,
                                 rtps::ParticipantDiscoveryInfo&& info) override {
     const rtps::GuidPrefix_t& prefix = info.info.m_guid.guidPrefix;
-    std::string name = info.info.m_participantName.to_string();
+    PeerIdentity id = identity_of(info.info.m_participantName.to_string(),
+                                  info.info.m_userData.data_vec(), prefix_string(prefix));
+    std::string name = id.name;
     switch (info.status) {
-      case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT:
-        core_.on_peer(PeerEvent::Kind::discovered, prefix, std::move(name));
+      case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT: {
+        const bool ours = core_.same_flight(id);
+        core_.on_discovered(prefix, std::move(id));
+        if (ours) core_.on_peer(PeerEvent::Kind::discovered, prefix, std::move(name));
         break;
+      }
       case rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT:
-        core_.on_peer(PeerEvent::Kind::removed, prefix, std::move(name));
+        if (core_.is_flight_peer(prefix)) core_.on_peer(PeerEvent::Kind::removed, prefix, std::move(name));
         break;
       case rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT:
-        core_.on_peer(PeerEvent::Kind::dropped, prefix, std::move(name));
+        if (core_.is_flight_peer(prefix)) core_.on_peer(PeerEvent::Kind::dropped, prefix, std::move(name));
         break;
       default:
         break;
@@ -87,25 +127,24 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name,
                                  const ParticipantOptions& options)
     : name_(std::move(node_name)),
       domain_id_(domain_id),
+      flight_id_(options.flight_id),
+      namespaced_(options.namespaced),
       listener_(std::make_unique<Listener>(*this)) {
   if (options.announcement_period >= options.lease) {
     throw std::invalid_argument(
         "fahv::transport: " + where(name_, domain_id_) +
         ": the announcement period must be shorter than the participant lease.");
   }
+  check_flight_id(flight_id_);
+  check_network(options.network);
   dds::DomainParticipantQos pq = dds::PARTICIPANT_QOS_DEFAULT;
   pq.name(name_);
   auto& discovery = pq.wire_protocol().builtin.discovery_config;
   discovery.leaseDuration = to_duration(options.lease);
   discovery.leaseDuration_announcementperiod = to_duration(options.announcement_period);
-  // UDPv4 only. Fast DDS's shared-memory transport runs a port health check
-  // (up to 1 s) when it sends to a process that died, which stalled a peer's
-  // publish and its announcements after a kill -9 (so a live node looked
-  // dropped); on loopback UDP is as fast here and sends never block on a dead
-  // reader. It also leaves no /dev/shm segments behind a crashed node.
-  pq.transport().use_builtin_transports = false;
-  pq.transport().user_transports.push_back(
-      std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  apply_network(pq, options.network, domain_id_);
+  const std::string ud = user_data_text(flight_id_);
+  pq.user_data().setValue(std::vector<eprosima::fastrtps::rtps::octet>(ud.begin(), ud.end()));
 
   // Only on_participant_discovery (not governed by the mask) is wanted here;
   // endpoints have their own listeners.
@@ -124,27 +163,7 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name,
                                  type.get_type_name() + " on " + where(name_, domain_id_) + ".");
       }
     }
-    publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT, nullptr);
-    if (publisher_ == nullptr) {
-      throw std::runtime_error("fahv::transport: could not create the DDS publisher of " +
-                               where(name_, domain_id_) + ".");
-    }
-    subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT, nullptr);
-    if (subscriber_ == nullptr) {
-      throw std::runtime_error("fahv::transport: could not create the DDS subscriber of " +
-                               where(name_, domain_id_) + ".");
-    }
-    dds::PublisherQos lockstep_pub = dds::PUBLISHER_QOS_DEFAULT;
-    lockstep_pub.partition().push_back(std::string(kLockstepPartition).c_str());
-    dds::SubscriberQos lockstep_sub = dds::SUBSCRIBER_QOS_DEFAULT;
-    lockstep_sub.partition().push_back(std::string(kLockstepPartition).c_str());
-    lockstep_publisher_ = participant_->create_publisher(lockstep_pub, nullptr);
-    lockstep_subscriber_ = participant_->create_subscriber(lockstep_sub, nullptr);
-    if (lockstep_publisher_ == nullptr || lockstep_subscriber_ == nullptr) {
-      throw std::runtime_error(
-          "fahv::transport: could not create the lockstep-lane publisher or subscriber of " +
-          where(name_, domain_id_) + ".");
-    }
+    create_lanes();
   } catch (...) {
     participant_->set_listener(nullptr);
     participant_->delete_contained_entities();
@@ -162,12 +181,99 @@ ParticipantCore::~ParticipantCore() {
   participant_->delete_subscriber(subscriber_);
   participant_->delete_publisher(lockstep_publisher_);
   participant_->delete_subscriber(lockstep_subscriber_);
+  participant_->delete_subscriber(open_subscriber_);
   participant_->delete_contained_entities();  // anything left, e.g. after a failed delete
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-dds::Topic& ParticipantCore::topic(std::string_view dds_name, std::string_view type_name,
+// The publishers and subscribers of both lanes, in the flight's partitions
+// (participant.hpp), and the open subscriber (default partition).
+void ParticipantCore::create_lanes() {
+  const std::string flight = "fahv." + flight_id_;
+  const std::string lockstep = std::string(kLockstepPartition) + "." + flight_id_;
+  dds::PublisherQos pub = dds::PUBLISHER_QOS_DEFAULT;
+  pub.partition().push_back("");  // the default partition: ROS 2 subscribers
+  pub.partition().push_back(flight.c_str());
+  dds::SubscriberQos sub = dds::SUBSCRIBER_QOS_DEFAULT;
+  sub.partition().push_back(flight.c_str());
+  dds::PublisherQos lockstep_pub = dds::PUBLISHER_QOS_DEFAULT;
+  lockstep_pub.partition().push_back(lockstep.c_str());
+  dds::SubscriberQos lockstep_sub = dds::SUBSCRIBER_QOS_DEFAULT;
+  lockstep_sub.partition().push_back(lockstep.c_str());
+  publisher_ = participant_->create_publisher(pub, nullptr);
+  subscriber_ = participant_->create_subscriber(sub, nullptr);
+  lockstep_publisher_ = participant_->create_publisher(lockstep_pub, nullptr);
+  lockstep_subscriber_ = participant_->create_subscriber(lockstep_sub, nullptr);
+  open_subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT, nullptr);
+  if (publisher_ == nullptr || subscriber_ == nullptr || lockstep_publisher_ == nullptr ||
+      lockstep_subscriber_ == nullptr || open_subscriber_ == nullptr) {
+    throw std::runtime_error("fahv::transport: could not create the DDS publishers and subscribers of " +
+                             where(name_, domain_id_) + ".");
+  }
+}
+
+std::string ParticipantCore::flight_topic_name(std::string_view dds_name) const {
+  if (!namespaced_ || !find_topic(dds_name)) return std::string(dds_name);
+  if (dds_name == topic::clock.dds_name) return "rt/fahv/" + flight_id_ + "/clock";
+  // "rt/fahv/X" -> "rt/fahv/<flight>/X"
+  return "rt/fahv/" + flight_id_ + std::string(dds_name.substr(std::string_view("rt/fahv").size()));
+}
+
+void ParticipantCore::on_discovered(const rtps::GuidPrefix_t& prefix, PeerIdentity identity) {
+  std::string note;
+  {
+    std::lock_guard lock(peers_mutex_);
+    if (!same_flight(identity)) {
+      const std::string key = identity.flight.empty()
+                                  ? "participant " + identity.name + " " + identity.guid_prefix
+                                  : identity.flight + " " + identity.host + " " +
+                                        std::to_string(identity.pid);
+      if (foreign_reported_.insert(key).second) {
+        note = identity.flight.empty()
+                   ? "a participant that is not a fahvsim node (name '" + identity.name +
+                         "', GUID prefix " + identity.guid_prefix + ") is on domain " +
+                         std::to_string(domain_id_) + "; this flight does not match it"
+                   : "another flight (id " + identity.flight + ", host " + identity.host +
+                         ", pid " + std::to_string(identity.pid) + ") is on domain " +
+                         std::to_string(domain_id_) + "; this flight is unaffected";
+      }
+    }
+    identities_[prefix] = std::move(identity);
+  }
+  if (!note.empty()) std::fprintf(stderr, "%s: %s.\n", name_.c_str(), note.c_str());
+}
+
+bool ParticipantCore::is_flight_peer(const rtps::GuidPrefix_t& prefix) const {
+  std::lock_guard lock(peers_mutex_);
+  const auto it = identities_.find(prefix);
+  return it != identities_.end() && same_flight(it->second);
+}
+
+std::string ParticipantCore::describe_peer(const rtps::GuidPrefix_t& prefix) const {
+  std::lock_guard lock(peers_mutex_);
+  if (auto it = identities_.find(prefix); it != identities_.end()) return it->second.describe();
+  return "<unknown participant " + prefix_string(prefix) + ">";
+}
+
+void ParticipantCore::report_intruder(const std::string& message) {
+  {
+    std::lock_guard lock(peers_mutex_);
+    if (!intruder_.empty()) return;
+    intruder_ = message;
+  }
+  intruded_.store(true, std::memory_order_relaxed);
+  std::fprintf(stderr, "%s: %s\n", name_.c_str(), message.c_str());
+}
+
+std::string ParticipantCore::intruder() const {
+  std::lock_guard lock(peers_mutex_);
+  return intruder_;
+}
+
+dds::Topic& ParticipantCore::topic(std::string_view plain_name, std::string_view type_name,
                                    QosProfile profile) {
+  const std::string mapped = flight_topic_name(plain_name);
+  const std::string_view dds_name = mapped;
   std::lock_guard lock(topics_mutex_);
   if (auto it = topics_.find(dds_name); it != topics_.end()) {
     if (it->second->get_type_name() != type_name) {
@@ -266,6 +372,22 @@ void ParticipantCore::on_peer(PeerEvent::Kind kind, const rtps::GuidPrefix_t& pr
 }
 
 }  // namespace detail
+
+std::string PeerIdentity::describe() const {
+  std::string out = name.empty() ? "<unnamed participant>" : name;
+  if (flight.empty()) return out + " (not a fahvsim node, GUID prefix " + guid_prefix + ")";
+  return out + " (host " + host + ", pid " + std::to_string(pid) + ")";
+}
+
+void check_flight_id(const std::string& id) {
+  bool ok = !id.empty() && id.size() <= 40 && std::isalpha(static_cast<unsigned char>(id[0]));
+  for (char c : id) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  if (!ok) {
+    throw std::invalid_argument("flight id '" + id +
+                                "': expected 1-40 letters, digits or '_', starting with a letter "
+                                "(a ROS 2 name token)");
+  }
+}
 
 Participant::Participant(int domain_id, std::string node_name, ParticipantOptions options)
     : core_(std::make_shared<detail::ParticipantCore>(domain_id, std::move(node_name), options)) {}

@@ -6,7 +6,21 @@
 //
 // Endpoints (endpoint.hpp) keep the participant's core alive: the DDS
 // participant is deleted after the last of the Participant and its endpoints.
+//
+// Flights: every participant belongs to one flight (flight id). Its user data
+// says "fahvsim/1 flight=ID host=HOST pid=PID"; its endpoints are in DDS
+// partitions that carry the id (the lockstep lane in "fahv_lockstep.ID"; the
+// observable lane's readers in "fahv.ID", its writers in "fahv.ID" and the
+// default partition, so ROS 2 subscribers still see them), so two flights on
+// one domain never match. A participant of another flight (or no fahvsim
+// participant at all) is reported once and otherwise ignored: it is never a
+// peer. With `namespaced`, the fahvsim topics are /fahv/ID/... instead of
+// /fahv/... (one ROS 2 namespace per flight).
+//
+// Network (network.hpp): this host only by default (UDPv4 on 127.0.0.1, no
+// multicast); other hosts through initial peers or a discovery server.
 #include <chrono>
+#include <atomic>
 #include <condition_variable>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -18,10 +32,12 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "fahv/transport/network.hpp"
 #include "fahv/transport/topics.hpp"
 
 namespace fahv::transport {
@@ -38,11 +54,32 @@ struct PeerEvent {
 };
 std::string_view to_string(PeerEvent::Kind kind);
 
+// Who a remote participant is, from its participant name and user data.
+struct PeerIdentity {
+  std::string name;            // participant name (= node name)
+  std::string flight;          // flight id; empty: not a fahvsim participant
+  std::string host = "?";      // host name it announced
+  long pid = 0;                // process id it announced (0: unknown)
+  std::string guid_prefix;     // "01.0f.xx...."
+  std::string describe() const;  // "controller_node (host h, pid 123)"
+};
+
+inline constexpr std::string_view kDefaultFlightId = "default";
+
 struct ParticipantOptions {
   // A remote participant that has not announced itself for `lease` is dropped.
   std::chrono::milliseconds lease{1000};
   std::chrono::milliseconds announcement_period{200};
+  // The flight this participant belongs to (letters, digits, '_'; starts with
+  // a letter, at most 40 characters: it is a ROS 2 name token).
+  std::string flight_id{kDefaultFlightId};
+  // Topics /fahv/<flight_id>/... (and /fahv/<flight_id>/clock) instead of /fahv/...
+  bool namespaced = false;
+  NetworkOptions network;
 };
+
+// Checks a flight id; throws std::invalid_argument saying what is expected.
+void check_flight_id(const std::string& id);
 
 namespace detail {
 
@@ -56,6 +93,9 @@ class ParticipantCore {
 
   const std::string& name() const { return name_; }
   int domain_id() const { return domain_id_; }
+  const std::string& flight_id() const { return flight_id_; }
+  // The DDS name this flight uses for `dds_name` (namespaced fahvsim topics).
+  std::string flight_topic_name(std::string_view dds_name) const;
   eprosima::fastdds::dds::DomainParticipant& participant() { return *participant_; }
   eprosima::fastdds::dds::Publisher& publisher(Lane lane = Lane::observable) {
     return lane == Lane::lockstep ? *lockstep_publisher_ : *publisher_;
@@ -63,6 +103,8 @@ class ParticipantCore {
   eprosima::fastdds::dds::Subscriber& subscriber(Lane lane = Lane::observable) {
     return lane == Lane::lockstep ? *lockstep_subscriber_ : *subscriber_;
   }
+  // The default partition (no flight): for topics that are not fahvsim's.
+  eprosima::fastdds::dds::Subscriber& open_subscriber() { return *open_subscriber_; }
 
   // The topic `dds_name` with type `type_name` (one of the registered types),
   // created on first use. Throws if the name is used with another type.
@@ -71,6 +113,19 @@ class ParticipantCore {
 
   // Name of a remote participant, "<unknown participant PREFIX>" if not known.
   std::string peer_name(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
+  // "name (host h, pid p)" of any participant discovered (of this flight or not).
+  std::string describe_peer(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
+
+  // A second publisher of a single-publisher topic (or a second reader on the
+  // lockstep lane): printed once; the lockstep loop stops on it (PeerGuard).
+  void report_intruder(const std::string& message);
+  bool intruded() const { return intruded_.load(std::memory_order_relaxed); }
+  std::string intruder() const;
+
+  // Every remote participant seen, this flight or not (the listener calls it).
+  void on_discovered(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix, PeerIdentity identity);
+  bool same_flight(const PeerIdentity& identity) const { return identity.flight == flight_id_; }
+  bool is_flight_peer(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
 
   void set_peer_callback(std::function<void(const PeerEvent&)> callback);
   std::vector<std::string> known_peers() const;
@@ -83,6 +138,7 @@ class ParticipantCore {
 
  private:
   class Listener;
+  void create_lanes();
   struct Peer {
     std::string name;
     bool alive = true;
@@ -90,6 +146,12 @@ class ParticipantCore {
 
   std::string name_;
   int domain_id_;
+  std::string flight_id_;
+  bool namespaced_;
+  std::atomic<bool> intruded_{false};
+  std::string intruder_;  // guarded by peers_mutex_
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, PeerIdentity> identities_;  // peers_mutex_
+  std::set<std::string> foreign_reported_;                                      // peers_mutex_
   mutable std::mutex peers_mutex_;
   mutable std::condition_variable peers_cv_;
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, Peer> peers_;
@@ -102,6 +164,7 @@ class ParticipantCore {
   eprosima::fastdds::dds::Publisher* lockstep_publisher_ = nullptr;  // partition kLockstepPartition
   eprosima::fastdds::dds::Subscriber* lockstep_subscriber_ =
       nullptr;  // partition kLockstepPartition
+  eprosima::fastdds::dds::Subscriber* open_subscriber_ = nullptr;  // default partition
   std::mutex topics_mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*, std::less<>> topics_;
 };
@@ -120,6 +183,7 @@ class Participant {
 
   const std::string& name() const { return core_->name(); }
   int domain_id() const { return core_->domain_id(); }
+  const std::string& flight_id() const { return core_->flight_id(); }
 
   // Called from a Fast DDS thread on every discovered / removed / dropped
   // remote participant: keep it short and thread-safe.

@@ -191,7 +191,7 @@ RawReader::RawReader(Participant& participant, RawReaderOptions options,
                                << dds::StatusMask::subscription_matched()
                                << dds::StatusMask::requested_incompatible_qos()
                                << dds::StatusMask::sample_lost();
-  reader_ = participant_->subscriber().create_datareader(&topic, q, listener_.get(), mask);
+  reader_ = subscriber().create_datareader(&topic, q, listener_.get(), mask);
   if (reader_ == nullptr) {
     throw std::runtime_error(
         "fahv::transport: " + what + ": could not create the raw reader (QoS profile " +
@@ -201,7 +201,14 @@ RawReader::RawReader(Participant& participant, RawReaderOptions options,
 
 RawReader::~RawReader() {
   reader_->set_listener(nullptr);
-  participant_->subscriber().delete_datareader(reader_);
+  subscriber().delete_datareader(reader_);
+}
+
+// A fahvsim topic is read in the flight's partition; any other topic (a ROS 2
+// publisher's) in the default partition.
+dds::Subscriber& RawReader::subscriber() const {
+  return find_topic(options_.dds_topic) ? participant_->subscriber()
+                                        : participant_->open_subscriber();
 }
 
 std::size_t RawReader::matched_count() const {

@@ -27,6 +27,7 @@
 
 namespace eprosima::fastdds::dds {
 class DataReader;
+class Subscriber;
 class DomainParticipantListener;
 }  // namespace eprosima::fastdds::dds
 
@@ -65,6 +66,7 @@ class RawReader {
 
  private:
   class Listener;
+  eprosima::fastdds::dds::Subscriber& subscriber() const;
   std::shared_ptr<detail::ParticipantCore> participant_;
   RawReaderOptions options_;
   std::unique_ptr<Listener> listener_;

@@ -1,0 +1,42 @@
+#pragma once
+// The command-line options every DDS program of a flight shares (the three
+// lockstep nodes, recorder_node) and fly.sh passes on: which flight, and how
+// far its traffic goes (participant.hpp, network.hpp). Header-only: only the
+// programs that use CLI11 include it.
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "fahv/transport/network.hpp"
+#include "fahv/transport/participant.hpp"
+
+namespace fahv::transport {
+
+inline void add_flight_network_options(CLI::App& app, ParticipantOptions& options) {
+  app.add_option("--flight-id", options.flight_id,
+                 "flight id: nodes match only peers of the same flight (default 'default'; "
+                 "fly.sh makes one per flight)")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            try {
+              check_flight_id(v);
+            } catch (const std::invalid_argument& e) {
+              return e.what();
+            }
+            return {};
+          },
+          "ID"));
+  app.add_flag("--namespaced", options.namespaced,
+               "topics /fahv/<flight-id>/... instead of /fahv/... (one ROS 2 namespace per flight)");
+  app.add_option("--peers", options.network.peers,
+                 "initial peers (host names or IPv4 addresses) on other hosts: unicast "
+                 "discovery, data on every interface (default: this host only, loopback)")
+      ->expected(1, -1);
+  app.add_option("--discovery-server", options.network.discovery_server,
+                 "ADDR[:PORT] of a Fast DDS discovery server (fastdds discovery -i 0 -l ADDR -p "
+                 "PORT; port 11811 by default)");
+  app.add_flag("--multicast", options.network.multicast,
+               "also multicast discovery on every interface (the Fast DDS default)");
+}
+
+}  // namespace fahv::transport
