@@ -129,18 +129,23 @@ cp "$cache" "$out/gains.yaml"
 # names it ("frozen", "killed by signal N", "exited with code N"). Whoever is
 # left gets SIGTERM once the survivors had kStopGrace to notice, and SIGKILL
 # kKillGrace later, named as hung. Nothing waits forever.
-kFrozenAfter=1.0 kStopGrace=3.0 kKillGrace=2.0
+# Times in milliseconds (bash's EPOCHREALTIME: no process per poll).
+kFrozenAfter=1000 kStopGrace=3000 kKillGrace=2000
+kStopGraceAfterFault=500  # a frozen or killed process: the others get SIGTERM sooner
 declare -A pid_name=() exit_code=() frozen_since=() term_sent=()
 pids=()
-now() { date +%s.%N; }
-later() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a >= b) }'; }   # later A B: A >= B
-plus() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a + b }'; }
-state_of() { local s; s="$(cat "/proc/$1/stat" 2>/dev/null)" || return 1; s="${s##*) }"; printf '%s' "${s%% *}"; }
+ms_now() { local t="${EPOCHREALTIME/./}"; now_ms=$((t / 1000)); }  # sets now_ms
+secs() { printf '%d.%03d' "$(($1 / 1000))" "$(($1 % 1000))"; }
+state_of() {  # sets proc_state: R, S, D, T, Z, ... from /proc (empty: gone), no subprocess
+  local s=""; proc_state=""
+  { read -r s < "/proc/$1/stat"; } 2>/dev/null || return 0
+  s="${s##*) }"; proc_state="${s%% *}"
+}
 alive() { [[ -z "${exit_code[$1]:-}" ]] && kill -0 "$1" 2>/dev/null; }
 cleanup() {  # stop everything now (Ctrl-C)
   for p in "${pids[@]}"; do alive "$p" && kill -TERM "$p" 2>/dev/null; done
-  local until; until="$(plus "$(now)" 1.0)"
-  while ! later "$(now)" "$until"; do
+  ms_now; local until=$((now_ms + 1000))
+  while ms_now; ((now_ms < until)); do
     local any=0; for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && any=1; done
     ((any)) || break; sleep 0.05
   done
@@ -173,7 +178,7 @@ if [[ -z "$discovery_server" && ${#peers[@]} -eq 0 && $multicast -eq 0 ]]; then
 else
   say "network:${peers[*]:+ peers ${peers[*]}}${discovery_server:+ discovery server $discovery_server}$( ((multicast)) && printf ' multicast')"
 fi
-t0=$(now)
+t0=$(date +%s.%N)
 if ((record)) && wanted recorder_node; then
   start recorder_node "$recorder" --domain "$domain" --out "$out/recording.mcap" "${net[@]}"
 fi
@@ -191,25 +196,25 @@ fi
 ((${#pids[@]})) || die "--only '$only' starts no node"
 
 failed="" failed_code=0 failed_why="" stop_at="" kill_at="" plant_done_at=""
-fail() {  # fail NAME CODE WHY: the first failure names the flight's end
+fail() {  # fail NAME CODE WHY [GRACE]: the first failure names the flight's end
   [[ -n "$failed" ]] && return
   failed="$1" failed_code="$2" failed_why="$3"
   say "$1 $3: stopping the flight"
-  stop_at="$(plus "$(now)" "$kStopGrace")"
+  ms_now; stop_at=$((now_ms + ${4:-$kStopGrace}))
 }
 while :; do
   any_alive=0
-  t="$(now)"
+  ms_now; t=$now_ms
   for p in "${pids[@]}"; do
     [[ -n "${exit_code[$p]:-}" ]] && continue
-    st="$(state_of "$p")"
+    state_of "$p"; st=$proc_state
     if [[ -n "$st" && "$st" != Z ]]; then
       any_alive=1
       if [[ "$st" == T || "$st" == t ]]; then
         [[ -n "${frozen_since[$p]:-}" ]] || frozen_since[$p]="$t"
-        if later "$t" "$(plus "${frozen_since[$p]}" "$kFrozenAfter")"; then
+        if ((t >= frozen_since[$p] + kFrozenAfter)); then
           # A stopped process never exits by itself: it is the cause.
-          fail "${pid_name[$p]}" "$FAHV_EXIT_PEER_LOST" "(pid $p) is frozen (stopped, state T, for ${kFrozenAfter} s)"
+          fail "${pid_name[$p]}" "$FAHV_EXIT_PEER_LOST" "(pid $p) is frozen (stopped, state T, for $(secs "$kFrozenAfter") s)" "$kStopGraceAfterFault"
           kill -KILL "$p" 2>/dev/null
         fi
       else
@@ -224,46 +229,46 @@ while :; do
       if [[ -n "${frozen_since[$p]:-}" ]]; then
         :  # killed here because it was frozen
       elif ((code > 128 && code != FAHV_EXIT_INTERRUPTED)); then
-        fail "${pid_name[$p]}" "$code" "(pid $p) crashed or was killed (signal $((code - 128)))"
+        fail "${pid_name[$p]}" "$code" "(pid $p) crashed or was killed (signal $((code - 128)))" "$kStopGraceAfterFault"
       elif ((code == FAHV_EXIT_PEER_LOST)) && [[ -z "$failed" ]]; then
         # It reacted to another process: give a crash or a freeze there the
         # time to show (the others' leases expire within ~1 s) before blaming it.
-        [[ -n "${lost_at:-}" ]] || lost_at="$(plus "$t" 1.2)" lost_name="${pid_name[$p]}" lost_pid="$p"
+        [[ -n "${lost_at:-}" ]] || lost_at=$((t + 1200)) lost_name="${pid_name[$p]}" lost_pid="$p"
       elif [[ -z "${term_sent[$p]:-}" ]]; then
         fail "${pid_name[$p]}" "$code" "(pid $p) exited with code $code"
       fi
     fi
   done
   ((any_alive)) || break
-  if [[ -n "${lost_at:-}" && -z "$failed" ]] && later "$t" "$lost_at"; then
+  if [[ -n "${lost_at:-}" && -z "$failed" ]] && ((t >= lost_at)); then
     fail "$lost_name" "$FAHV_EXIT_PEER_LOST" "(pid $lost_pid) lost a peer (exit code $FAHV_EXIT_PEER_LOST)"
   fi
   # After a normal end of the plant, the others have kStopGrace to leave.
   if [[ -z "$failed" && -n "$plant_done_at" && -z "$stop_at" ]]; then
-    stop_at="$(plus "$plant_done_at" "$kStopGrace")"
+    stop_at=$((plant_done_at + kStopGrace))
   fi
-  if [[ -n "$stop_at" && -z "$kill_at" ]] && later "$t" "$stop_at"; then
+  if [[ -n "$stop_at" && -z "$kill_at" ]] && ((t >= stop_at)); then
     for p in "${pids[@]}"; do
       if alive "$p"; then
-        say "${pid_name[$p]} (pid $p) did not stop by itself within ${kStopGrace} s: SIGTERM"
+        say "${pid_name[$p]} (pid $p) still running: SIGTERM"
         term_sent[$p]=1; kill -TERM "$p" 2>/dev/null
       fi
     done
-    kill_at="$(plus "$t" "$kKillGrace")"
+    kill_at=$((t + kKillGrace))
   fi
-  if [[ -n "$kill_at" ]] && later "$t" "$kill_at"; then
+  if [[ -n "$kill_at" ]] && ((t >= kill_at)); then
     for p in "${pids[@]}"; do
       if alive "$p"; then
-        say "${pid_name[$p]} (pid $p) hung: still running ${kKillGrace} s after SIGTERM: SIGKILL"
+        say "${pid_name[$p]} (pid $p) hung: still running $(secs "$kKillGrace") s after SIGTERM: SIGKILL"
         [[ -n "$failed" ]] || failed="${pid_name[$p]}" failed_code="$FAHV_EXIT_PEER_LOST" failed_why="(pid $p) hung at shutdown"
         kill -KILL "$p" 2>/dev/null
       fi
     done
-    kill_at="$(plus "$t" 3600)"
+    kill_at=$((t + 3600000))
   fi
-  sleep 0.1
+  sleep 0.05
 done
-t1=$(now)
+t1=$(date +%s.%N)
 trap - INT TERM
 
 if [[ -n "$failed" ]]; then

@@ -20,9 +20,22 @@ void MatchSet::update(const rtps::GUID_t& remote, int current_count_change) {
   std::lock_guard lock(mutex_);
   if (current_count_change > 0) {
     remotes_.insert(remote);
+    if (std::find(first_seen_.begin(), first_seen_.end(), remote.guidPrefix) == first_seen_.end())
+      first_seen_.push_back(remote.guidPrefix);
   } else if (current_count_change < 0) {
     remotes_.erase(remote);
   }
+}
+
+std::vector<rtps::GuidPrefix_t> MatchSet::participants_by_age() const {
+  std::lock_guard lock(mutex_);
+  std::vector<rtps::GuidPrefix_t> out;
+  for (const auto& p : first_seen_) {
+    if (std::any_of(remotes_.begin(), remotes_.end(),
+                    [&](const rtps::GUID_t& g) { return g.guidPrefix == p; }))
+      out.push_back(p);
+  }
+  return out;
 }
 
 std::size_t MatchSet::count() const {
@@ -47,18 +60,16 @@ EndpointCore::EndpointCore(std::shared_ptr<ParticipantCore> participant, std::st
 void EndpointCore::on_match(const rtps::GUID_t& remote, int current_count_change) {
   matches_.update(remote, current_count_change);
   if (!exclusive_ || current_count_change <= 0) return;
-  std::set<rtps::GuidPrefix_t> others;
-  for (const auto& p : matches_.participants()) {
-    if (p != remote.guidPrefix) others.insert(p);
-  }
-  if (others.empty()) return;
+  // The participant matched first is the flight's; the newest is the intruder.
+  const auto by_age = matches_.participants_by_age();
+  if (by_age.size() < 2) return;
   participant_->report_intruder(
       "intruder: a second " +
       std::string(is_reader_ ? "publisher of " : "subscriber on the lockstep lane of ") +
       participant_->flight_topic_name(topic_name_) + " in flight " + participant_->flight_id() +
-      ": " + participant_->describe_peer(remote.guidPrefix) + "; the flight's " +
-      (is_reader_ ? "publisher" : "subscriber") + " is " +
-      participant_->describe_peer(*others.begin()) + "; stopping the flight");
+      ": " + participant_->describe_peer(by_age.back()) + "; the flight's " +
+      (is_reader_ ? "publisher" : "subscriber") + " is " + participant_->describe_peer(by_age.front()) +
+      "; stopping the flight");
 }
 
 std::vector<std::string> EndpointCore::matched_peers() const {

@@ -35,10 +35,13 @@ class MatchSet {
   void update(const eprosima::fastrtps::rtps::GUID_t& remote, int current_count_change);
   std::size_t count() const;
   std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> participants() const;
+  // The matched participants, in the order they first matched (earliest first).
+  std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> participants_by_age() const;
 
  private:
   mutable std::mutex mutex_;
   std::set<eprosima::fastrtps::rtps::GUID_t> remotes_;
+  std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> first_seen_;
 };
 
 class EndpointCore {

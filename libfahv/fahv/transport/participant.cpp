@@ -262,7 +262,6 @@ void ParticipantCore::report_intruder(const std::string& message) {
     intruder_ = message;
   }
   intruded_.store(true, std::memory_order_relaxed);
-  std::fprintf(stderr, "%s: %s\n", name_.c_str(), message.c_str());
 }
 
 std::string ParticipantCore::intruder() const {

@@ -1,0 +1,319 @@
+// Flights as a shared network sees them (issue: flights that no one can
+// hijack, that never collide, that never hang), with the real node programs:
+// loopback only by default (ss), two flights on one domain, intruders of the
+// same flight, a lockstep-lane reader that leaves, a slow observer at
+// shutdown. DDS domains 220-226.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <regex>
+#include <set>
+
+#include "fahv/app/exit_codes.hpp"
+#include "fahv/run/trace.hpp"
+#include "lockstep_run.hpp"
+
+namespace fahv::e2e {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+std::string run_command(const std::string& cmd) {
+  std::string out;
+  FILE* f = ::popen(cmd.c_str(), "r");
+  if (f == nullptr) return out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), f) != nullptr) out += buf.data();
+  ::pclose(f);
+  return out;
+}
+
+// A flight of the three nodes (and optionally the recorder) in `g`, started
+// now; the plant writes trace.csv and summary.json into `dir`.
+struct Flight {
+  std::size_t plant = 0, reference = 0, controller = 0, recorder = 0;
+  bool with_recorder = false;
+  std::filesystem::path dir;
+};
+
+Flight start_flight(ProcessGroup& g, const std::filesystem::path& dir, int domain,
+                    const std::string& flight_id, const std::vector<std::string>& extra,
+                    bool with_recorder, const std::string& tag = "") {
+  Flight f;
+  f.dir = dir;
+  f.with_recorder = with_recorder;
+  const auto config = write_sim_config(dir);
+  std::vector<std::string> common = {"--config", config.string(), "--gains",
+                                     shared_gains().string(), "--domain", std::to_string(domain)};
+  if (!flight_id.empty()) common.insert(common.end(), {"--flight-id", flight_id});
+  common.insert(common.end(), extra.begin(), extra.end());
+  if (with_recorder) common.emplace_back("--with-recorder");
+  auto with = [&](const std::string& exe, std::vector<std::string> more) {
+    std::vector<std::string> argv = {bin(exe)};
+    argv.insert(argv.end(), common.begin(), common.end());
+    argv.insert(argv.end(), more.begin(), more.end());
+    return argv;
+  };
+  if (with_recorder) {
+    std::vector<std::string> rec = {bin("recorder_node/recorder_node"), "--domain",
+                                    std::to_string(domain), "--out",
+                                    (dir / "recording.mcap").string()};
+    if (!flight_id.empty()) rec.insert(rec.end(), {"--flight-id", flight_id});
+    f.recorder = g.start(tag + "recorder_node", rec);
+  }
+  f.reference = g.start(tag + "reference_node", with("reference_node/reference_node", {}));
+  f.controller = g.start(tag + "controller_node", with("controller_node/controller_node", {}));
+  f.plant = g.start(tag + "plant_node",
+                    with("plant_node/plant_node",
+                         {"--trace", (dir / "trace.csv").string(), "--summary-json",
+                          (dir / "summary.json").string(), "--no-progress"}));
+  return f;
+}
+
+// Waits until the plant has flown `seconds` of wall time past start-up (its trace grows).
+void wait_flying(const Flight& f, std::chrono::milliseconds max = 20s) {
+  const auto deadline = Clock::now() + max;
+  while (Clock::now() < deadline) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(f.dir / "trace.csv", ec);
+    if (!ec && size > 200000) return;
+    std::this_thread::sleep_for(20ms);
+  }
+  FAIL() << "the flight in " << f.dir << " did not start within " << max.count() << " ms";
+}
+
+std::size_t plant_state_count(const std::filesystem::path& mcap) {
+  const std::string info = run_command(bin("tools/bag/fahv_bag") + " info " + mcap.string());
+  std::smatch m;
+  const std::regex re(R"(Topic: /fahv/plant/state \| Type: \S+ \| Count: (\d+))");
+  if (!std::regex_search(info, m, re)) return 0;
+  return std::stoul(m[1]);
+}
+
+TEST(FlightIsolation, DefaultFlightBindsLoopbackOnly) {
+  const auto dir = fresh_dir("flight_loopback");
+  ProcessGroup g(dir);
+  const Flight f = start_flight(g, dir, 220, "", {"--horizon", "30"}, true);
+  wait_flying(f);
+  const std::string ss = run_command("ss -uanp");
+  g.kill_all();
+  std::set<std::string> seen;
+  std::size_t sockets = 0;
+  for (const std::size_t i : {f.plant, f.reference, f.controller, f.recorder}) {
+    const std::string tag = "pid=" + std::to_string(g[i].pid()) + ",";
+    std::istringstream lines(ss);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find(tag) == std::string::npos) continue;
+      std::istringstream fields(line);
+      std::string state, recv_q, send_q, local;
+      fields >> state >> recv_q >> send_q >> local;
+      ++sockets;
+      seen.insert(g[i].name());
+      EXPECT_TRUE(local.starts_with("127.0.0.1:")) << g[i].name() << " has a socket on " << local;
+    }
+  }
+  EXPECT_EQ(seen.size(), 4u) << "every node has sockets (ss output:\n" << ss << ")";
+  EXPECT_GE(sockets, 8u);
+}
+
+TEST(FlightIsolation, TwoFlightsOnOneDomainBothFinishAsAloneAndRecordOnlyTheirOwn) {
+  // Flight a: case1 3 s; flight b: case2 2 s; both at once on domain 222,
+  // then each alone on the same domain: the traces must be identical.
+  const auto dir = fresh_dir("flight_two");
+  for (const char* d : {"a", "b", "a_alone", "b_alone"}) std::filesystem::create_directories(dir / d);
+  const std::vector<std::string> a_args = {"--case", "case1", "--horizon", "3"};
+  const std::vector<std::string> b_args = {"--case", "case2", "--horizon", "2"};
+  {
+    ProcessGroup g(dir);
+    const Flight a = start_flight(g, dir / "a", 222, "alpha", a_args, true, "a_");
+    const Flight b = start_flight(g, dir / "b", 222, "bravo", b_args, true, "b_");
+    ASSERT_TRUE(g.wait_all(120s));
+    for (const Flight* f : {&a, &b}) {
+      for (const std::size_t i : {f->plant, f->reference, f->controller, f->recorder}) {
+        EXPECT_EQ(g.exit_code(i), 0) << g[i].name() << ":\n" << g.log(i);
+      }
+    }
+    EXPECT_NE(g.log(a.plant).find("another flight (id bravo, host "), std::string::npos)
+        << g.log(a.plant);
+    EXPECT_NE(g.log(a.plant).find("is on domain 222; this flight is unaffected"), std::string::npos);
+    EXPECT_NE(g.log(b.controller).find("another flight (id alpha, host "), std::string::npos)
+        << g.log(b.controller);
+    EXPECT_EQ(plant_state_count(dir / "a" / "recording.mcap"), 3001u);
+    EXPECT_EQ(plant_state_count(dir / "b" / "recording.mcap"), 2001u);
+  }
+  {
+    ProcessGroup g(dir);
+    start_flight(g, dir / "a_alone", 222, "alpha", a_args, false, "a_alone_");
+    ASSERT_TRUE(g.wait_all(120s));
+  }
+  {
+    ProcessGroup g(dir);
+    start_flight(g, dir / "b_alone", 222, "bravo", b_args, false, "b_alone_");
+    ASSERT_TRUE(g.wait_all(120s));
+  }
+  const std::string a = read_file(dir / "a" / "trace.csv");
+  const std::string b = read_file(dir / "b" / "trace.csv");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == read_file(dir / "a_alone" / "trace.csv")) << "flight a differs from a alone";
+  EXPECT_TRUE(b == read_file(dir / "b_alone" / "trace.csv")) << "flight b differs from b alone";
+  EXPECT_FALSE(a == b);
+}
+
+// Starts a stray participant in flight `flight_id` once the flight is flying;
+// returns the seconds from its start to the plant's exit.
+double stray_stops_flight(ProcessGroup& g, const Flight& f, int domain, const std::string& role,
+                          const std::string& name, const std::string& flight_id,
+                          std::size_t& stray) {
+  wait_flying(f);
+  stray = g.start("stray", {bin("tests/support/fahv_stray_participant"), "--domain",
+                            std::to_string(domain), "--role", role, "--name", name,
+                            "--flight-id", flight_id, "--duration", "1.0"});
+  const auto t0 = Clock::now();
+  g[f.plant].wait_for(20s);
+  const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+  EXPECT_TRUE(g.wait_all(10s));
+  return dt;
+}
+
+TEST(FlightIntruders, SecondControllerInTheFlightStopsItNamingTheIntruder) {
+  const auto dir = fresh_dir("flight_intruder");
+  ProcessGroup g(dir);
+  const Flight f = start_flight(g, dir, 223, "charlie", {"--horizon", "30"}, false);
+  std::size_t stray = 0;
+  const double dt = stray_stops_flight(g, f, 223, "control-writer", "controller_node", "charlie",
+                                       stray);
+  EXPECT_LT(dt, 3.0);
+  EXPECT_EQ(g.exit_code(f.plant), app::kExitPeerLost) << g.log(f.plant);
+  const std::string who = "controller_node (host ";
+  const std::string pid = "pid " + std::to_string(g[stray].pid()) + ")";
+  EXPECT_NE(g.log(f.plant).find("intruder: a second publisher of rt/fahv/control in flight charlie"),
+            std::string::npos)
+      << g.log(f.plant);
+  EXPECT_NE(g.log(f.plant).find(pid), std::string::npos) << g.log(f.plant);
+  // Nothing it sent was applied: the plant stopped at the match, before data.
+  EXPECT_NE(read_file(dir / "stray.log").find("published"), std::string::npos);
+}
+
+TEST(FlightIntruders, WriterOfAnotherFlightIsIgnored) {
+  const auto dir = fresh_dir("flight_other");
+  ProcessGroup g(dir);
+  const Flight f = start_flight(g, dir, 224, "delta", {"--horizon", "3"}, false);
+  wait_flying(f);
+  const auto stray = g.start("stray", {bin("tests/support/fahv_stray_participant"), "--domain",
+                                       "224", "--role", "control-writer", "--name",
+                                       "controller_node", "--flight-id", "echo", "--duration", "2"});
+  ASSERT_TRUE(g.wait_all(60s));
+  EXPECT_EQ(g.exit_code(f.plant), 0) << g.log(f.plant);
+  EXPECT_EQ(summary_string(dir / "summary.json", "status"), "finished");
+  EXPECT_NE(g.log(f.plant).find("another flight (id echo, host "), std::string::npos)
+      << g.log(f.plant);
+  EXPECT_NE(g.log(stray).find("published 0"), std::string::npos) << g.log(stray);
+}
+
+TEST(FlightFaults, LockstepLaneReaderLeavingStopsTheFlightWithin3sNamingIt) {
+  const auto dir = fresh_dir("flight_reader");
+  ProcessGroup g(dir);
+  const Flight f = start_flight(g, dir, 225, "foxtrot", {"--horizon", "30"}, false);
+  std::size_t stray = 0;
+  const double dt = stray_stops_flight(g, f, 225, "lockstep-reader", "eavesdropper", "foxtrot",
+                                       stray);
+  EXPECT_LT(dt, 3.0);
+  EXPECT_EQ(g.exit_code(f.plant), app::kExitPeerLost) << g.log(f.plant);
+  EXPECT_NE(g.log(f.plant).find("intruder: a second subscriber on the lockstep lane of "
+                                "rt/fahv/plant/state in flight foxtrot: eavesdropper (host "),
+            std::string::npos)
+      << g.log(f.plant);
+  for (const std::size_t i : {f.reference, f.controller}) {
+    EXPECT_NE(g.exit_code(i), -1) << g[i].name() << " still running";
+  }
+}
+
+TEST(FlightFaults, SlowObserverAtShutdownHoldsNoNodePast3s) {
+  const auto dir = fresh_dir("flight_slow");
+  ProcessGroup g(dir);
+  const Flight f = start_flight(g, dir, 226, "golf", {"--horizon", "4"}, false);
+  const auto stray = g.start("stray", {bin("tests/support/fahv_stray_participant"), "--domain",
+                                       "226", "--role", "slow-observer", "--delay-ms", "5",
+                                       "--flight-id", "golf", "--duration", "60"});
+  ASSERT_TRUE(g[f.plant].wait_for(60s).has_value());
+  const auto t0 = Clock::now();
+  g[f.reference].wait_for(10s);
+  g[f.controller].wait_for(10s);
+  const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+  EXPECT_LT(dt, 3.0) << "the nodes took " << dt << " s to leave after the plant";
+  EXPECT_EQ(g.exit_code(f.reference), 0) << g.log(f.reference);
+  EXPECT_EQ(g.exit_code(f.controller), 0) << g.log(f.controller);
+  g.kill(stray, SIGTERM);
+}
+
+// The pid of the process whose command line has `exe` and `marker`, or -1.
+pid_t find_process(const std::string& exe, const std::string& marker) {
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = read_file(e.path() / "cmdline");
+    std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+    if (cmd.find(exe) != std::string::npos && cmd.find(marker) != std::string::npos &&
+        cmd.find("fly.sh") == std::string::npos)
+      return static_cast<pid_t>(std::stol(name));
+  }
+  return -1;
+}
+
+// fly.sh with a node frozen by SIGSTOP mid-flight: the flight ends within 3 s
+// and the launcher names the frozen node.
+class FrozenNode : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FrozenNode, FlightEndsWithin3sNamingTheFrozenProcess) {
+  const std::string node = GetParam();
+  const auto dir = fresh_dir(std::string("flight_frozen_") + node);
+  ::setenv("FAHV_BUILD_DIR", FAHV_BINARY_DIR, 1);
+  ProcessGroup g(dir);
+  const auto fly = g.start("fly", {"/bin/bash", FAHV_SOURCE_DIR "/scripts/fly.sh", "case1",
+                                   "--horizon", "60", "--domain", "227", "--no-plots", "--out",
+                                   (dir / "run").string()});
+  const std::string exe = "/" + node + "/" + node;
+  pid_t pid = -1;
+  const auto deadline = Clock::now() + 60s;
+  while (Clock::now() < deadline) {
+    pid = find_process(exe, (dir / "run").string());
+    std::error_code ec;
+    if (pid > 0 && read_file(dir / "run" / "logs" / "plant_node.log").size() > 0 &&
+        std::filesystem::exists(dir / "run" / "recording.mcap", ec))
+      break;
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_GT(pid, 0) << node << " not found";
+  std::this_thread::sleep_for(2500ms);  // well into the flight (start-up is over)
+  ASSERT_FALSE(g[fly].exit_code().has_value()) << g.log(fly);
+  ::kill(pid, SIGSTOP);
+  const auto t0 = Clock::now();
+  // The flight has ended when no node of it is left (fly.sh then exports the recording).
+  auto any_node = [&] {
+    for (const char* n : {"plant_node", "controller_node", "reference_node", "recorder_node"}) {
+      if (find_process("/" + std::string(n) + "/" + n, (dir / "run").string()) > 0) return true;
+    }
+    return false;
+  };
+  while (any_node() && Clock::now() - t0 < 20s) std::this_thread::sleep_for(20ms);
+  const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+  const auto code = g[fly].wait_for(30s);
+  ::kill(pid, SIGKILL);
+  ASSERT_TRUE(code.has_value()) << "fly.sh still running 30 s after the freeze";
+  EXPECT_LT(dt, 3.0) << g.log(fly);
+  EXPECT_EQ(*code, app::kExitPeerLost) << g.log(fly);
+  EXPECT_NE(g.log(fly).find("FAILED: " + node + " (pid " + std::to_string(pid) + ") is frozen"),
+            std::string::npos)
+      << g.log(fly);
+}
+
+INSTANTIATE_TEST_SUITE_P(EachNode, FrozenNode,
+                         ::testing::Values("plant_node", "controller_node", "reference_node",
+                                           "recorder_node"));
+
+}  // namespace
+}  // namespace fahv::e2e

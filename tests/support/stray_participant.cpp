@@ -1,0 +1,84 @@
+// fahv_stray_participant: a participant that should not be in a flight, for
+// the fault tests and scripts/fault_table.sh. One role per run:
+//   --role control-writer   publishes bogus commands (Phi = 5, delta_e = -0.5 rad)
+//                           on /fahv/control, lockstep lane, 100 per second
+//   --role lockstep-reader  reads /fahv/plant/state on the lockstep lane, then
+//                           leaves (deletes its participant) after --duration
+//   --role slow-observer    reads /fahv/plant/state on the observable lane,
+//                           --delay-ms per sample (a slow ROS 2 subscriber)
+// It joins the flight given by --flight-id (default: "default") on --domain,
+// prints how many samples it received and published, and exits after
+// --duration seconds (or on SIGTERM).
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "fahv/lockstep/message_conversion.hpp"
+#include "fahv/transport/endpoint.hpp"
+#include "fahv/transport/network_cli.hpp"
+#include "fahv/transport/raw_reader.hpp"
+#include "fahv/transport/signals.hpp"
+
+namespace ft = fahv::transport;
+
+int main(int argc, char** argv) {
+  CLI::App app{"a participant that intrudes on a flight (tests)", "fahv_stray_participant"};
+  int domain = 0;
+  std::string role, name = "stray_node";
+  double duration_s = 5.0, delay_ms = 2.0;
+  ft::ParticipantOptions options;
+  app.add_option("--domain", domain)->required();
+  app.add_option("--role", role)
+      ->required()
+      ->check(CLI::IsMember({"control-writer", "lockstep-reader", "slow-observer"}));
+  app.add_option("--name", name, "participant name");
+  app.add_option("--duration", duration_s, "seconds before it leaves");
+  app.add_option("--delay-ms", delay_ms, "slow-observer: milliseconds per sample");
+  ft::add_flight_network_options(app, options);
+  CLI11_PARSE(app, argc, argv);
+  ft::install_stop_signals();
+
+  ft::Participant participant(domain, name, options);
+  std::atomic<long> received{0};
+  long published = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
+  auto running = [&] { return !ft::stop_requested() && std::chrono::steady_clock::now() < end; };
+  std::fprintf(stderr, "fahv_stray_participant: %s as %s on domain %d, flight %s\n", role.c_str(),
+               name.c_str(), domain, options.flight_id.c_str());
+  if (role == "control-writer") {
+    ft::Writer<fahv_msgs::msg::Control> writer(participant, ft::Lane::lockstep);
+    fahv::run::ControlSample u;
+    u.u << 5.0, -0.5;
+    while (running()) {
+      if (writer.matched_count() > 0) {
+        writer.publish(fahv::lockstep::to_message(u));
+        ++published;
+        ++u.step;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  } else if (role == "lockstep-reader") {
+    ft::Reader<fahv_msgs::msg::PlantState> reader(participant, ft::Lane::lockstep);
+    fahv_msgs::msg::PlantState x;
+    while (running()) {
+      if (reader.wait_take(x, std::chrono::milliseconds(20))) ++received;
+    }
+  } else {
+    const auto delay = std::chrono::duration<double, std::milli>(delay_ms);
+    ft::RawReader reader(
+        participant,
+        ft::RawReaderOptions{std::string(ft::topic::plant_state.dds_name),
+                             std::string(ft::topic::plant_state.dds_type),
+                             ft::topic::plant_state.qos, true},
+        [&](ft::RawSample&&) {
+          ++received;
+          std::this_thread::sleep_for(delay);
+        });
+    while (running()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::printf("received %ld published %ld\n", received.load(), published);
+  std::fflush(stdout);
+  return 0;
+}
