@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     opt.progress = !no_progress;
     opt.on_summary = [&](const fahv::run::RunSummary& s) {
       fahv::run::write_summary_files(s, outputs);
-      if (s.status != fahv::run::RunStatus::kFinished) {
+      if (s.status == fahv::run::RunStatus::kAborted) {  // a failure: its error is printed
         std::fprintf(stderr, "plant_node: run %s: %s\n",
                      std::string(fahv::run::to_string(s.status)).c_str(), s.reason.c_str());
       }

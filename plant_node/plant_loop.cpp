@@ -72,39 +72,52 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
     }
   };
 
-  publish(plant.current());
-  for (;;) {
-    const run::StateSample x = plant.current();
-    watchdog.beat(x.step, "published the state of step");
-    if (plant.done()) {
+  // A flight that stops early (a lost, silent or frozen peer, an intruder, a
+  // signal) still gets its summary, status "failed" with the reason, written
+  // before the DDS teardown.
+  try {
+    publish(plant.current());
+    for (;;) {
+      const run::StateSample x = plant.current();
+      watchdog.beat(x.step, "published the state of step");
+      if (plant.done()) {
+        const run::ReferenceSample r = references.take(guard, x.step);
+        acc.add(x, r);
+        if (trace) trace->write(x, r, nullptr);
+        break;
+      }
+      const auto u = from_message(guard.take(
+          control_reader, [&x] { return "control for step " + std::to_string(x.step); },
+          tn::controller));
+      if (u.step != x.step) {
+        throw LockstepError("plant_node: expected control for step " + std::to_string(x.step) +
+                                ", received step " + std::to_string(u.step) + " from controller_node",
+                            app::kExitPeerLost);
+      }
+      // x_k+1 first: the bookkeeping of step k below overlaps the controller's work.
+      publish(plant.advance(u));
       const run::ReferenceSample r = references.take(guard, x.step);
       acc.add(x, r);
-      if (trace) trace->write(x, r, nullptr);
-      break;
+      acc.add(u);
+      if (trace) trace->write(x, r, &u);
+      if (options.progress && x.step > 0 && x.step % progress_every == 0) {
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        std::fprintf(stderr,
+                     "[plant_node] t = %7.1f / %.0f s   e_V = %+9.4f ft/s   e_h = %+9.3f ft   "
+                     "%.2fx real time, %.0f steps/s\n",
+                     x.t, cfg.loop.horizon_s, acc.last_e_V(), acc.last_e_h(), x.t / wall,
+                     static_cast<double>(x.step) / wall);
+      }
     }
-    const auto u = from_message(guard.take(
-        control_reader, [&x] { return "control for step " + std::to_string(x.step); },
-        tn::controller));
-    if (u.step != x.step) {
-      throw LockstepError("plant_node: expected control for step " + std::to_string(x.step) +
-                              ", received step " + std::to_string(u.step) + " from controller_node",
-                          app::kExitPeerLost);
-    }
-    // x_k+1 first: the bookkeeping of step k below overlaps the controller's work.
-    publish(plant.advance(u));
-    const run::ReferenceSample r = references.take(guard, x.step);
-    acc.add(x, r);
-    acc.add(u);
-    if (trace) trace->write(x, r, &u);
-    if (options.progress && x.step > 0 && x.step % progress_every == 0) {
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      std::fprintf(stderr,
-                   "[plant_node] t = %7.1f / %.0f s   e_V = %+9.4f ft/s   e_h = %+9.3f ft   "
-                   "%.2fx real time, %.0f steps/s\n",
-                   x.t, cfg.loop.horizon_s, acc.last_e_V(), acc.last_e_h(), x.t / wall,
-                   static_cast<double>(x.step) / wall);
-    }
+  } catch (const LockstepError& e) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const run::RunSummary failed =
+        acc.finish(run::RunMode::kDistributed, run::RunStatus::kFailed, e.what(), wall);
+    trace.reset();
+    if (options.on_summary) options.on_summary(failed);
+    throw;
   }
   guard.disarm();
   const double wall =

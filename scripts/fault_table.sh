@@ -30,13 +30,21 @@ stray="$build/tests/support/fahv_stray_participant"
 [[ -x "$stray" ]] || { echo "fault_table: $stray is missing (build fahv_stray_participant)" >&2; exit 2; }
 work="$(mktemp -d /tmp/fahv_fault_table.XXXXXX)"
 ms() { local t="${EPOCHREALTIME/./}"; echo $((t / 1000)); }
-node_pids() {  # node_pids RUN_DIR [NAME]: pids of the flight's node processes
+node_pids() {  # node_pids RUN_DIR [NAME]: pids of the flight's node processes (a /proc scan)
   local p cmd
   for p in /proc/[0-9]*; do
     cmd="$( { tr '\0' ' ' < "$p/cmdline"; } 2>/dev/null)" || continue
     [[ "$cmd" == *"$1/"* && "$cmd" == *_node/*_node* && "$cmd" != *fly.sh* ]] || continue
     [[ -z "${2:-}" || "$cmd" == *"/$2/$2 "* ]] && echo "${p#/proc/}"
   done
+}
+any_alive() {  # any_alive PID...: is one of them still running (not a zombie)?
+  local p s
+  for p in "$@"; do
+    { read -r s < "/proc/$p/stat"; } 2>/dev/null || continue
+    s="${s##*) }"; [[ "${s%% *}" != Z ]] && return 0
+  done
+  return 1
 }
 
 printf '%-18s %6s %10s %6s %14s %10s  %s\n' fault trials "ended<=3s" hangs "median stop s" "max s" "message (first trial)"
@@ -53,11 +61,14 @@ for fault in $faults; do
       "$stray" --domain "$domain" --role slow-observer --delay-ms 5 --flight-id "ft$k" --duration 120 > "$dir/stray.log" 2>&1 &
       spid=$!
     fi
-    # Flying: the plant's log exists and start-up is over.
+    # Flying: every node has started (their pids are taken once, then polled cheaply).
+    flight=()
     for ((w = 0; w < 600; w++)); do
-      [[ -s "$run/logs/plant_node.log" || -n "$(node_pids "$run" plant_node)" ]] && break
+      mapfile -t flight < <(node_pids "$run")
+      ((${#flight[@]} == 4)) && break
       sleep 0.05
     done
+    plant_pid="$(node_pids "$run" plant_node)"
     t0=""
     case $fault in
       freeze_*)
@@ -71,10 +82,10 @@ for fault in $faults; do
         "$stray" --domain "$domain" --role "$role" --name "$name" --flight-id "ft$k" --duration 1 > "$dir/stray.log" 2>&1 &
         spid=$! ;;
       slow_observer)
-        while [[ -n "$(node_pids "$run" plant_node)" ]]; do sleep 0.02; done
+        while any_alive "$plant_pid"; do sleep 0.01; done
         t0=$(ms) ;;
     esac
-    while [[ -n "$(node_pids "$run")" ]] && (($(ms) - t0 < 30000)); do sleep 0.02; done
+    while any_alive "${flight[@]}" && (($(ms) - t0 < 30000)); do sleep 0.01; done
     t1=$(ms)
     left="$(node_pids "$run")"
     if [[ -n "$left" ]]; then

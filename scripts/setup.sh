@@ -20,7 +20,8 @@ packages=(
   liblapack-dev libblas-dev gfortran libssl-dev
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libzstd-dev liblz4-dev
-  gnuplot-nox zstd nodejs npm
+  gnuplot-nox zstd nodejs npm bc
+  iproute2
   libopenmpi-dev openmpi-bin
 )
 

@@ -1,5 +1,6 @@
 #include "fahv/app/watchdog.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -50,11 +51,19 @@ void Watchdog::arm() noexcept {
 }
 
 void Watchdog::begin_teardown(int exit_code, std::string message) {
+  begin(exit_code, std::move(message), grace_);
+}
+
+void Watchdog::begin_failure_teardown(int exit_code, std::string message) {
+  begin(exit_code, std::move(message), std::min(grace_, kFailureTeardownGrace));
+}
+
+void Watchdog::begin(int exit_code, std::string message, std::chrono::milliseconds grace) {
   armed_.store(false);
   std::lock_guard lock(mutex_);
   if (teardown_) return;  // the first reason stays
   teardown_ = true;
-  teardown_deadline_ns_ = now_ns() + std::chrono::nanoseconds(grace_).count();
+  teardown_deadline_ns_ = now_ns() + std::chrono::nanoseconds(grace).count();
   exit_code_ = exit_code;
   message_ = std::move(message);
 }
@@ -70,9 +79,9 @@ void Watchdog::run() {
         std::fprintf(stderr, "%s\n", message_.c_str());
       }
       std::fprintf(stderr,
-                   "%s: shutdown of the DDS entities took longer than %.1f s: exiting without "
-                   "waiting for Fast DDS (exit code %d)\n",
-                   program_.c_str(), static_cast<double>(grace_.count()) / 1000.0, exit_code_);
+                   "%s: shutdown of the DDS entities took longer than its grace: exiting "
+                   "without waiting for Fast DDS (exit code %d)\n",
+                   program_.c_str(), exit_code_);
       std::fflush(nullptr);
       std::_Exit(exit_code_);
     }

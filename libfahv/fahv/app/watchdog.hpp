@@ -23,6 +23,10 @@
 
 namespace fahv::app {
 
+/// After a failure (a lost peer, an intruder, a signal) the flight is over
+/// and only the last partial batches are still worth sending: a shorter grace.
+inline constexpr std::chrono::milliseconds kFailureTeardownGrace{1500};
+
 class Watchdog {
  public:
   Watchdog(std::string program, std::chrono::milliseconds stall_timeout,
@@ -43,6 +47,8 @@ class Watchdog {
   /// the grace period, else it exits with `exit_code` (after printing
   /// `message` unless message_printed() was called).
   void begin_teardown(int exit_code, std::string message = {});
+  /// As begin_teardown, with the grace min(teardown grace, kFailureTeardownGrace).
+  void begin_failure_teardown(int exit_code, std::string message);
 
   /// The active watchdog of this process (the last one constructed), or null.
   static Watchdog* active() noexcept;
@@ -50,6 +56,7 @@ class Watchdog {
   static void message_printed() noexcept;
 
  private:
+  void begin(int exit_code, std::string message, std::chrono::milliseconds grace);
   static std::int64_t now_ns() noexcept;
   void run();
 

@@ -30,7 +30,7 @@ class LockstepError : public std::runtime_error {
   // follows (the DDS entities are deleted while this unwinds).
   LockstepError(const std::string& what, int exit_code)
       : std::runtime_error(what), exit_code_(exit_code) {
-    if (app::Watchdog* w = app::Watchdog::active()) w->begin_teardown(exit_code, what);
+    if (app::Watchdog* w = app::Watchdog::active()) w->begin_failure_teardown(exit_code, what);
   }
   int exit_code() const { return exit_code_; }
 

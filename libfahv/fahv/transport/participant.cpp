@@ -140,7 +140,12 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name,
   dds::DomainParticipantQos pq = dds::PARTICIPANT_QOS_DEFAULT;
   pq.name(name_);
   auto& discovery = pq.wire_protocol().builtin.discovery_config;
-  discovery.leaseDuration = to_duration(options.lease);
+  // Across hosts a link may lose frames: a lease of kRemoteLease (announcements
+  // still every 200 ms) needs 15 announcements lost in a row to drop a live
+  // peer; on this host only the short lease stands (a kill -9 is seen in ~1 s).
+  const std::chrono::milliseconds lease =
+      options.network.local_only() ? options.lease : std::max(options.lease, kRemoteLease);
+  discovery.leaseDuration = to_duration(lease);
   discovery.leaseDuration_announcementperiod = to_duration(options.announcement_period);
   apply_network(pq, options.network, domain_id_);
   const std::string ud = user_data_text(flight_id_);

@@ -65,6 +65,8 @@ struct PeerIdentity {
 };
 
 inline constexpr std::string_view kDefaultFlightId = "default";
+// The participant lease when the flight reaches other hosts (network.hpp).
+inline constexpr std::chrono::milliseconds kRemoteLease{3000};
 
 struct ParticipantOptions {
   // A remote participant that has not announced itself for `lease` is dropped.

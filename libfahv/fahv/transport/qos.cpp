@@ -112,6 +112,9 @@ dds::DataWriterQos writer_qos(QosProfile profile) {
   // Fast DDS default is 3 s).
   q.reliable_writer_qos().times.heartbeatPeriod =
       eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(s.heartbeat_ms) * 1000000u);
+  // A NACK is answered at once (Fast DDS waits 5 ms by default): on a lossy
+  // link each lost datagram costs one heartbeat period, not that plus 10 ms.
+  q.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
   return q;
 }
 
@@ -119,6 +122,8 @@ dds::DataReaderQos reader_qos(QosProfile profile) {
   const Settings s = settings(profile);
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
   apply_common(q, s);
+  // A heartbeat that shows a gap is answered at once (default 5 ms).
+  q.reliable_reader_qos().times.heartbeatResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
   return q;
 }
 
