@@ -91,7 +91,8 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
           tn::controller));
       if (u.step != x.step) {
         throw LockstepError("plant_node: expected control for step " + std::to_string(x.step) +
-                                ", received step " + std::to_string(u.step) + " from controller_node",
+                                ", received step " + std::to_string(u.step) +
+                                " from controller_node",
                             app::kExitPeerLost);
       }
       // x_k+1 first: the bookkeeping of step k below overlaps the controller's work.

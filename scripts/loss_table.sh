@@ -6,18 +6,21 @@
 # no netem). Discovery by --peers (unicast). For each condition: did the
 # flight complete, is its trace identical to a single-host flight, steps/s.
 #
-#   scripts/loss_table.sh [--horizon S] [--domain D] [--conditions "LOSS:DELAY_MS ..."]
+#   scripts/loss_table.sh [--horizon S] [--domain D] [--peer-timeout S] [--conditions "LOSS:DELAY_MS ..."]
+#
+# --peer-timeout sets loop.peer_timeout_s of the flights (default: sim.yaml's).
 #
 # Needs root (ip netns). Default conditions: 0:0 0.05:0 0.10:0 0.20:0 0:2 0:10.
 set -uo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FAHV_BUILD_DIR:-$repo/build}"
-horizon=5 domain=228 conditions="0:0 0.05:0 0.10:0 0.20:0 0:2 0:10"
+horizon=5 domain=228 conditions="0:0 0.05:0 0.10:0 0.20:0 0:2 0:10" peer_timeout=""
 while (($#)); do
   case "$1" in
     --horizon) horizon="$2"; shift ;;
     --domain) domain="$2"; shift ;;
     --conditions) conditions="$2"; shift ;;
+    --peer-timeout) peer_timeout="$2"; shift ;;
     *) echo "usage: $0 [--horizon S] [--domain D] [--conditions \"LOSS:DELAY_MS ...\"]" >&2; exit 2 ;;
   esac
   shift
@@ -42,7 +45,9 @@ ip -n "$nsa" addr add 10.78.0.1/24 dev "${tag}a"; ip -n "$nsb" addr add 10.78.0.
 for l in "$nsa:${tag}a" "$nsb:${tag}b" "$nsx:${tag}xa" "$nsx:${tag}xb"; do ip -n "${l%%:*}" link set "${l#*:}" up; done
 
 sed -e "s|vehicle_file: vehicle.yaml|vehicle_file: $repo/config/vehicle.yaml|" \
-    -e "s|design_file: design.yaml|design_file: $repo/config/design.yaml|" "$repo/config/sim.yaml" > "$work/sim.yaml"
+    -e "s|design_file: design.yaml|design_file: $repo/config/design.yaml|" \
+    ${peer_timeout:+-e "s|peer_timeout_s: [0-9.]*|peer_timeout_s: $peer_timeout|"} \
+    "$repo/config/sim.yaml" > "$work/sim.yaml"
 "$build/synthesis_tool/synthesis_tool" --quiet --out "$work/gains.yaml" > "$work/synthesis.log" 2>&1 || exit 1
 common=(--config "$work/sim.yaml" --gains "$work/gains.yaml" --domain "$domain" --horizon "$horizon")
 

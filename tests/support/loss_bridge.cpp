@@ -35,7 +35,9 @@
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
+extern "C" void on_signal(int) {
+  g_stop.store(true);
+}
 
 int open_interface(const std::string& name) {
   const int fd = ::socket(AF_PACKET, SOCK_RAW, htons(ETH_P_ALL));

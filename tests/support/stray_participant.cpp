@@ -67,15 +67,14 @@ int main(int argc, char** argv) {
     }
   } else {
     const auto delay = std::chrono::duration<double, std::milli>(delay_ms);
-    ft::RawReader reader(
-        participant,
-        ft::RawReaderOptions{std::string(ft::topic::plant_state.dds_name),
-                             std::string(ft::topic::plant_state.dds_type),
-                             ft::topic::plant_state.qos, true},
-        [&](ft::RawSample&&) {
-          ++received;
-          std::this_thread::sleep_for(delay);
-        });
+    ft::RawReader reader(participant,
+                         ft::RawReaderOptions{std::string(ft::topic::plant_state.dds_name),
+                                              std::string(ft::topic::plant_state.dds_type),
+                                              ft::topic::plant_state.qos, true},
+                         [&](ft::RawSample&&) {
+                           ++received;
+                           std::this_thread::sleep_for(delay);
+                         });
     while (running()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   std::printf("received %ld published %ld\n", received.load(), published);

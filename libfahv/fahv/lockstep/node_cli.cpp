@@ -5,8 +5,8 @@
 
 #include "fahv/app/command_line.hpp"
 #include "fahv/lockstep/peer_guard.hpp"
-#include "fahv/transport/signals.hpp"
 #include "fahv/transport/network_cli.hpp"
+#include "fahv/transport/signals.hpp"
 #include "fahv/transport/topics.hpp"
 
 namespace fahv::lockstep {

@@ -68,8 +68,8 @@ void EndpointCore::on_match(const rtps::GUID_t& remote, int current_count_change
       std::string(is_reader_ ? "publisher of " : "subscriber on the lockstep lane of ") +
       participant_->flight_topic_name(topic_name_) + " in flight " + participant_->flight_id() +
       ": " + participant_->describe_peer(by_age.back()) + "; the flight's " +
-      (is_reader_ ? "publisher" : "subscriber") + " is " + participant_->describe_peer(by_age.front()) +
-      "; stopping the flight");
+      (is_reader_ ? "publisher" : "subscriber") + " is " +
+      participant_->describe_peer(by_age.front()) + "; stopping the flight");
 }
 
 std::vector<std::string> EndpointCore::matched_peers() const {
@@ -121,8 +121,7 @@ class WriterCore::Listener : public dds::DataWriterListener {
 
 WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
                        std::string_view type_name, QosProfile profile, Lane lane)
-    : EndpointCore(std::move(participant), std::string(topic_name), false,
-                   lane == Lane::lockstep),
+    : EndpointCore(std::move(participant), std::string(topic_name), false, lane == Lane::lockstep),
       listener_(std::make_unique<Listener>(*this, *participant_, topic_name_)),
       lane_(lane) {
   dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
@@ -205,8 +204,7 @@ ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string
                        std::string_view type_name, QosProfile profile,
                        std::function<void(dds::DataReader&)> on_data, Lane lane, bool exclusive)
     : EndpointCore(std::move(participant), std::string(topic_name), true, exclusive),
-      listener_(
-          std::make_unique<Listener>(*this, *participant_, topic_name_, std::move(on_data))),
+      listener_(std::make_unique<Listener>(*this, *participant_, topic_name_, std::move(on_data))),
       lane_(lane) {
   dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
   dds::StatusMask mask = dds::StatusMask::data_available()

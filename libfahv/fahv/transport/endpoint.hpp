@@ -46,8 +46,8 @@ class MatchSet {
 
 class EndpointCore {
  public:
-  EndpointCore(std::shared_ptr<ParticipantCore> participant, std::string topic_name,
-               bool is_reader, bool exclusive = false);
+  EndpointCore(std::shared_ptr<ParticipantCore> participant, std::string topic_name, bool is_reader,
+               bool exclusive = false);
   virtual ~EndpointCore() = default;
   EndpointCore(const EndpointCore&) = delete;
   EndpointCore& operator=(const EndpointCore&) = delete;

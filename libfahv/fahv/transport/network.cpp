@@ -1,11 +1,11 @@
 #include "fahv/transport/network.hpp"
 
+#include <arpa/inet.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <netdb.h>
 #include <sys/socket.h>
 
-#include <arpa/inet.h>
 #include <cstdlib>
 #include <cstring>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>

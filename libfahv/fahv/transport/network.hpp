@@ -36,7 +36,7 @@ std::string describe_network(const NetworkOptions& options);
 void check_network(const NetworkOptions& options);
 
 // Sets the participant's transports, locators and discovery accordingly.
-void apply_network(eprosima::fastdds::dds::DomainParticipantQos& qos,
-                   const NetworkOptions& options, int domain_id);
+void apply_network(eprosima::fastdds::dds::DomainParticipantQos& qos, const NetworkOptions& options,
+                   int domain_id);
 
 }  // namespace fahv::transport

@@ -26,8 +26,9 @@ inline void add_flight_network_options(CLI::App& app, ParticipantOptions& option
             return {};
           },
           "ID"));
-  app.add_flag("--namespaced", options.namespaced,
-               "topics /fahv/<flight-id>/... instead of /fahv/... (one ROS 2 namespace per flight)");
+  app.add_flag(
+      "--namespaced", options.namespaced,
+      "topics /fahv/<flight-id>/... instead of /fahv/... (one ROS 2 namespace per flight)");
   app.add_option("--peers", options.network.peers,
                  "initial peers (host names or IPv4 addresses) on other hosts: unicast "
                  "discovery, data on every interface (default: this host only, loopback)")

@@ -109,10 +109,12 @@ class ParticipantCore::Listener : public dds::DomainParticipantListener {
         break;
       }
       case rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT:
-        if (core_.is_flight_peer(prefix)) core_.on_peer(PeerEvent::Kind::removed, prefix, std::move(name));
+        if (core_.is_flight_peer(prefix))
+          core_.on_peer(PeerEvent::Kind::removed, prefix, std::move(name));
         break;
       case rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT:
-        if (core_.is_flight_peer(prefix)) core_.on_peer(PeerEvent::Kind::dropped, prefix, std::move(name));
+        if (core_.is_flight_peer(prefix))
+          core_.on_peer(PeerEvent::Kind::dropped, prefix, std::move(name));
         break;
       default:
         break;
@@ -212,8 +214,9 @@ void ParticipantCore::create_lanes() {
   open_subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT, nullptr);
   if (publisher_ == nullptr || subscriber_ == nullptr || lockstep_publisher_ == nullptr ||
       lockstep_subscriber_ == nullptr || open_subscriber_ == nullptr) {
-    throw std::runtime_error("fahv::transport: could not create the DDS publishers and subscribers of " +
-                             where(name_, domain_id_) + ".");
+    throw std::runtime_error(
+        "fahv::transport: could not create the DDS publishers and subscribers of " +
+        where(name_, domain_id_) + ".");
   }
 }
 
@@ -229,10 +232,10 @@ void ParticipantCore::on_discovered(const rtps::GuidPrefix_t& prefix, PeerIdenti
   {
     std::lock_guard lock(peers_mutex_);
     if (!same_flight(identity)) {
-      const std::string key = identity.flight.empty()
-                                  ? "participant " + identity.name + " " + identity.guid_prefix
-                                  : identity.flight + " " + identity.host + " " +
-                                        std::to_string(identity.pid);
+      const std::string key =
+          identity.flight.empty()
+              ? "participant " + identity.name + " " + identity.guid_prefix
+              : identity.flight + " " + identity.host + " " + std::to_string(identity.pid);
       if (foreign_reported_.insert(key).second) {
         note = identity.flight.empty()
                    ? "a participant that is not a fahvsim node (name '" + identity.name +

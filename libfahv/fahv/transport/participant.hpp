@@ -19,8 +19,8 @@
 //
 // Network (network.hpp): this host only by default (UDPv4 on 127.0.0.1, no
 // multicast); other hosts through initial peers or a discovery server.
-#include <chrono>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -56,11 +56,11 @@ std::string_view to_string(PeerEvent::Kind kind);
 
 // Who a remote participant is, from its participant name and user data.
 struct PeerIdentity {
-  std::string name;            // participant name (= node name)
-  std::string flight;          // flight id; empty: not a fahvsim participant
-  std::string host = "?";      // host name it announced
-  long pid = 0;                // process id it announced (0: unknown)
-  std::string guid_prefix;     // "01.0f.xx...."
+  std::string name;              // participant name (= node name)
+  std::string flight;            // flight id; empty: not a fahvsim participant
+  std::string host = "?";        // host name it announced
+  long pid = 0;                  // process id it announced (0: unknown)
+  std::string guid_prefix;       // "01.0f.xx...."
   std::string describe() const;  // "controller_node (host h, pid 123)"
 };
 
@@ -153,7 +153,7 @@ class ParticipantCore {
   std::atomic<bool> intruded_{false};
   std::string intruder_;  // guarded by peers_mutex_
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, PeerIdentity> identities_;  // peers_mutex_
-  std::set<std::string> foreign_reported_;                                      // peers_mutex_
+  std::set<std::string> foreign_reported_;                                     // peers_mutex_
   mutable std::mutex peers_mutex_;
   mutable std::condition_variable peers_cv_;
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, Peer> peers_;
@@ -165,7 +165,7 @@ class ParticipantCore {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::Publisher* lockstep_publisher_ = nullptr;  // partition kLockstepPartition
   eprosima::fastdds::dds::Subscriber* lockstep_subscriber_ =
-      nullptr;  // partition kLockstepPartition
+      nullptr;                                                     // partition kLockstepPartition
   eprosima::fastdds::dds::Subscriber* open_subscriber_ = nullptr;  // default partition
   std::mutex topics_mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*, std::less<>> topics_;

@@ -47,8 +47,9 @@ Flight start_flight(ProcessGroup& g, const std::filesystem::path& dir, int domai
   f.dir = dir;
   f.with_recorder = with_recorder;
   const auto config = write_sim_config(dir);
-  std::vector<std::string> common = {"--config", config.string(), "--gains",
-                                     shared_gains().string(), "--domain", std::to_string(domain)};
+  std::vector<std::string> common = {"--config", config.string(),
+                                     "--gains",  shared_gains().string(),
+                                     "--domain", std::to_string(domain)};
   if (!flight_id.empty()) common.insert(common.end(), {"--flight-id", flight_id});
   common.insert(common.end(), extra.begin(), extra.end());
   if (with_recorder) common.emplace_back("--with-recorder");
@@ -67,10 +68,10 @@ Flight start_flight(ProcessGroup& g, const std::filesystem::path& dir, int domai
   }
   f.reference = g.start(tag + "reference_node", with("reference_node/reference_node", {}));
   f.controller = g.start(tag + "controller_node", with("controller_node/controller_node", {}));
-  f.plant = g.start(tag + "plant_node",
-                    with("plant_node/plant_node",
-                         {"--trace", (dir / "trace.csv").string(), "--summary-json",
-                          (dir / "summary.json").string(), "--no-progress"}));
+  f.plant = g.start(
+      tag + "plant_node",
+      with("plant_node/plant_node", {"--trace", (dir / "trace.csv").string(), "--summary-json",
+                                     (dir / "summary.json").string(), "--no-progress"}));
   return f;
 }
 
@@ -124,7 +125,8 @@ TEST(FlightIsolation, TwoFlightsOnOneDomainBothFinishAsAloneAndRecordOnlyTheirOw
   // Flight a: case1 3 s; flight b: case2 2 s; both at once on domain 222,
   // then each alone on the same domain: the traces must be identical.
   const auto dir = fresh_dir("flight_two");
-  for (const char* d : {"a", "b", "a_alone", "b_alone"}) std::filesystem::create_directories(dir / d);
+  for (const char* d : {"a", "b", "a_alone", "b_alone"})
+    std::filesystem::create_directories(dir / d);
   const std::vector<std::string> a_args = {"--case", "case1", "--horizon", "3"};
   const std::vector<std::string> b_args = {"--case", "case2", "--horizon", "2"};
   {
@@ -139,7 +141,8 @@ TEST(FlightIsolation, TwoFlightsOnOneDomainBothFinishAsAloneAndRecordOnlyTheirOw
     }
     EXPECT_NE(g.log(a.plant).find("another flight (id bravo, host "), std::string::npos)
         << g.log(a.plant);
-    EXPECT_NE(g.log(a.plant).find("is on domain 222; this flight is unaffected"), std::string::npos);
+    EXPECT_NE(g.log(a.plant).find("is on domain 222; this flight is unaffected"),
+              std::string::npos);
     EXPECT_NE(g.log(b.controller).find("another flight (id alpha, host "), std::string::npos)
         << g.log(b.controller);
     EXPECT_EQ(plant_state_count(dir / "a" / "recording.mcap"), 3001u);
@@ -169,9 +172,9 @@ double stray_stops_flight(ProcessGroup& g, const Flight& f, int domain, const st
                           const std::string& name, const std::string& flight_id,
                           std::size_t& stray) {
   wait_flying(f);
-  stray = g.start("stray", {bin("tests/support/fahv_stray_participant"), "--domain",
-                            std::to_string(domain), "--role", role, "--name", name,
-                            "--flight-id", flight_id, "--duration", "1.0"});
+  stray = g.start("stray",
+                  {bin("tests/support/fahv_stray_participant"), "--domain", std::to_string(domain),
+                   "--role", role, "--name", name, "--flight-id", flight_id, "--duration", "1.0"});
   const auto t0 = Clock::now();
   g[f.plant].wait_for(20s);
   const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -184,14 +187,15 @@ TEST(FlightIntruders, SecondControllerInTheFlightStopsItNamingTheIntruder) {
   ProcessGroup g(dir);
   const Flight f = start_flight(g, dir, 223, "charlie", {"--horizon", "30"}, false);
   std::size_t stray = 0;
-  const double dt = stray_stops_flight(g, f, 223, "control-writer", "controller_node", "charlie",
-                                       stray);
+  const double dt =
+      stray_stops_flight(g, f, 223, "control-writer", "controller_node", "charlie", stray);
   EXPECT_LT(dt, 3.0);
   EXPECT_EQ(g.exit_code(f.plant), app::kExitPeerLost) << g.log(f.plant);
   const std::string who = "controller_node (host ";
   const std::string pid = "pid " + std::to_string(g[stray].pid()) + ")";
-  EXPECT_NE(g.log(f.plant).find("intruder: a second publisher of rt/fahv/control in flight charlie"),
-            std::string::npos)
+  EXPECT_NE(
+      g.log(f.plant).find("intruder: a second publisher of rt/fahv/control in flight charlie"),
+      std::string::npos)
       << g.log(f.plant);
   EXPECT_NE(g.log(f.plant).find(pid), std::string::npos) << g.log(f.plant);
   // Nothing it sent was applied: the plant stopped at the match, before data.
@@ -203,9 +207,10 @@ TEST(FlightIntruders, WriterOfAnotherFlightIsIgnored) {
   ProcessGroup g(dir);
   const Flight f = start_flight(g, dir, 224, "delta", {"--horizon", "3"}, false);
   wait_flying(f);
-  const auto stray = g.start("stray", {bin("tests/support/fahv_stray_participant"), "--domain",
-                                       "224", "--role", "control-writer", "--name",
-                                       "controller_node", "--flight-id", "echo", "--duration", "2"});
+  const auto stray =
+      g.start("stray", {bin("tests/support/fahv_stray_participant"), "--domain", "224", "--role",
+                        "control-writer", "--name", "controller_node", "--flight-id", "echo",
+                        "--duration", "2"});
   ASSERT_TRUE(g.wait_all(60s));
   EXPECT_EQ(g.exit_code(f.plant), 0) << g.log(f.plant);
   EXPECT_EQ(summary_string(dir / "summary.json", "status"), "finished");
@@ -219,8 +224,8 @@ TEST(FlightFaults, LockstepLaneReaderLeavingStopsTheFlightWithin3sNamingIt) {
   ProcessGroup g(dir);
   const Flight f = start_flight(g, dir, 225, "foxtrot", {"--horizon", "30"}, false);
   std::size_t stray = 0;
-  const double dt = stray_stops_flight(g, f, 225, "lockstep-reader", "eavesdropper", "foxtrot",
-                                       stray);
+  const double dt =
+      stray_stops_flight(g, f, 225, "lockstep-reader", "eavesdropper", "foxtrot", stray);
   EXPECT_LT(dt, 3.0);
   EXPECT_EQ(g.exit_code(f.plant), app::kExitPeerLost) << g.log(f.plant);
   EXPECT_NE(g.log(f.plant).find("intruder: a second subscriber on the lockstep lane of "
@@ -236,9 +241,9 @@ TEST(FlightFaults, SlowObserverAtShutdownHoldsNoNodePast3s) {
   const auto dir = fresh_dir("flight_slow");
   ProcessGroup g(dir);
   const Flight f = start_flight(g, dir, 226, "golf", {"--horizon", "4"}, false);
-  const auto stray = g.start("stray", {bin("tests/support/fahv_stray_participant"), "--domain",
-                                       "226", "--role", "slow-observer", "--delay-ms", "5",
-                                       "--flight-id", "golf", "--duration", "60"});
+  const auto stray = g.start(
+      "stray", {bin("tests/support/fahv_stray_participant"), "--domain", "226", "--role",
+                "slow-observer", "--delay-ms", "5", "--flight-id", "golf", "--duration", "60"});
   ASSERT_TRUE(g[f.plant].wait_for(60s).has_value());
   const auto t0 = Clock::now();
   g[f.reference].wait_for(10s);
@@ -273,9 +278,9 @@ TEST_P(FrozenNode, FlightEndsWithin3sNamingTheFrozenProcess) {
   const auto dir = fresh_dir(std::string("flight_frozen_") + node);
   ::setenv("FAHV_BUILD_DIR", FAHV_BINARY_DIR, 1);
   ProcessGroup g(dir);
-  const auto fly = g.start("fly", {"/bin/bash", FAHV_SOURCE_DIR "/scripts/fly.sh", "case1",
-                                   "--horizon", "60", "--domain", "227", "--no-plots", "--out",
-                                   (dir / "run").string()});
+  const auto fly =
+      g.start("fly", {"/bin/bash", FAHV_SOURCE_DIR "/scripts/fly.sh", "case1", "--horizon", "60",
+                      "--domain", "227", "--no-plots", "--out", (dir / "run").string()});
   const std::string exe = "/" + node + "/" + node;
   pid_t pid = -1;
   const auto deadline = Clock::now() + 60s;
