@@ -93,7 +93,11 @@ for fault in $faults; do
       for p in $left; do kill -KILL "$p" 2>/dev/null; done
     fi
     wait "$fly" 2>/dev/null
-    [[ -n "$spid" ]] && { kill -TERM "$spid" 2>/dev/null; wait "$spid" 2>/dev/null; }
+    if [[ -n "$spid" ]]; then  # the stray itself may be slow to leave (a slow reader): 1 s, then KILL
+      kill -TERM "$spid" 2>/dev/null
+      for ((w = 0; w < 20; w++)); do kill -0 "$spid" 2>/dev/null || break; sleep 0.05; done
+      kill -KILL "$spid" 2>/dev/null; wait "$spid" 2>/dev/null
+    fi
     dt=$((t1 - t0)); times+=("$dt")
     ((dt <= 3000)) && [[ -z "$left" ]] && ok=$((ok + 1))
     if [[ -z "$message" ]]; then
