@@ -16,6 +16,9 @@
 namespace fahv::gains {
 
 inline constexpr const char* kGainsSchema = "fahvsim.gains/1";
+/// The last line of a gains file: the SHA-256 of every byte before it, so that
+/// a hand edit or a truncation is refused by every reader.
+inline constexpr const char* kContentDigestKey = "content_sha256";
 
 using SurfaceMatrix = Eigen::Matrix<double, model::kNumInputs, model::kNumStates>;   // 2x9
 using FeedbackMatrix = Eigen::Matrix<double, model::kNumInputs, model::kNumStates>;  // 2x9
@@ -28,6 +31,9 @@ struct Gains {
   std::map<std::string, std::string> inputs;  ///< e.g. vehicle_file, vehicle_sha256, design_sha256
   std::map<std::string, std::string> statuses;  ///< solver statuses, e.g. trim: "Solve_Succeeded"
   std::map<std::string, double> checks;         ///< every verification value, by name
+  /// SHA-256 of the file's bytes before its content_sha256 line (set by
+  /// read_gains; write_gains computes it).
+  std::string content_sha256;
 
   // --- trim (method.md §3) ------------------------------------------------
   model::State x_trim = model::State::Zero();
@@ -64,10 +70,12 @@ struct Gains {
 };
 
 /// Writes atomically (temporary file in the same folder, then rename): a failed
-/// write leaves any previous file untouched. Numbers at full precision (%.17g).
+/// write leaves any previous file untouched. Numbers at full precision (%.17g);
+/// the last line is the content digest (kContentDigestKey).
 void write_gains(const Gains& gains, const std::filesystem::path& file);
 
-/// Reads and validates (schema, sizes, finiteness); errors name file and key.
+/// Reads and validates (schema, sizes, finiteness, then the content digest: a
+/// file edited by hand or cut short is refused); errors name file and key.
 Gains read_gains(const std::filesystem::path& file);
 
 }  // namespace fahv::gains

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "fahv/config/yaml_reader.hpp"
+#include "fahv/gains/file_hash.hpp"
 #include "fahv/gains/gains.hpp"
 
 namespace fahv::gains {
@@ -125,7 +126,9 @@ void write_gains(const Gains& g, const std::filesystem::path& file) {
   os << "S_norm: " << num(g.S_norm) << "  # ||S diag(state_scale)||_2\n";
   os << "q: " << num(g.q) << "  # adaptive gain, Eq. 25\n";
   os << "delta: " << num(g.delta) << "  # boundary layer, Remark 3\n";
-  const std::string text = os.str();
+  std::string text = os.str();
+  text += std::string(kContentDigestKey) + ": " + quoted(sha256_text(text)) +
+          "  # SHA-256 of every byte above this line\n";
 
   // Atomic: write a temporary file in the same folder, flush, rename.
   const std::filesystem::path dir =
@@ -153,7 +156,27 @@ void write_gains(const Gains& g, const std::filesystem::path& file) {
 }
 
 Gains read_gains(const std::filesystem::path& file) {
-  const config::Section s = config::Section::load_file(file);
+  std::string text;
+  {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw config::ConfigError(file.string() + ": cannot open the file for reading");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+  }
+  // The digest line must be the file's last line; everything before it is hashed.
+  const std::string marker = std::string("\n") + kContentDigestKey + ":";
+  const auto at = text.rfind(marker);
+  const auto line_end = at == std::string::npos ? at : text.find('\n', at + 1);
+  if (at == std::string::npos || line_end == std::string::npos || line_end + 1 != text.size()) {
+    throw config::ConfigError(
+        file.string() + ": key '" + kContentDigestKey +
+        "': missing as the last line (the file is cut short, was edited, or was written by an "
+        "older synthesis_tool); expected the digest line synthesis_tool writes: run "
+        "synthesis_tool again");
+  }
+  const std::string actual = sha256_text(std::string_view(text).substr(0, at + 1));
+  const config::Section s = config::Section::from_string(text, file.string());
   Gains g;
   g.schema = s.string("schema");
   if (g.schema != kGainsSchema) s.fail("schema", g.schema, std::string("'") + kGainsSchema + "'");
@@ -190,7 +213,13 @@ Gains read_gains(const std::filesystem::path& file) {
   g.S_norm = s.positive("S_norm");
   g.q = s.non_negative("q");
   g.delta = s.positive("delta");
+  g.content_sha256 = s.string(kContentDigestKey);
   s.finish();
+  if (g.content_sha256 != actual) {
+    s.fail(kContentDigestKey, g.content_sha256,
+           "the SHA-256 of the file's content above it, which is " + actual +
+               ": the file was edited by hand or damaged; run synthesis_tool again");
+  }
   return g;
 }
 

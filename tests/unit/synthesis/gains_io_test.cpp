@@ -98,6 +98,41 @@ TEST(SynthesisGainsIo, ReadValidatesSchemaKeysSizesFiniteness) {
   expect_read_error("\nG:\n  - [", "\nG:\n  - [.inf, ", "G[0]");
 }
 
+// The last line is the SHA-256 of everything above it: any edit, even of a
+// comment, and any truncation is refused, naming the file and the key.
+TEST(SynthesisGainsIo, ContentDigestRefusesHandEditsAndTruncation) {
+  const auto dir = test::temp_dir("digest");
+  const auto file = dir / "gains.yaml";
+  gains::write_gains(test::nominal().gains, file);
+  const std::string text = read_text(file);
+  const auto digest_line = text.rfind("\ncontent_sha256: \"");
+  ASSERT_NE(digest_line, std::string::npos);
+  EXPECT_EQ(text.find('\n', digest_line + 1), text.size() - 1);  // the last line
+  const gains::Gains g = gains::read_gains(file);
+  EXPECT_EQ(g.content_sha256, gains::sha256_text(text.substr(0, digest_line + 1)));
+  auto expect_refused = [&](const std::string& edited, const std::string& words) {
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << edited;
+    try {
+      gains::read_gains(file);
+      FAIL() << "accepted: " << words;
+    } catch (const config::ConfigError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(file.string() + ": key 'content_sha256'"), std::string::npos) << msg;
+      EXPECT_NE(msg.find(words), std::string::npos) << msg;
+    }
+  };
+  std::string comment = text;
+  comment.replace(comment.find("# Controller gains"), 18, "# Controller Gains");
+  expect_refused(comment, "edited by hand or damaged");
+  std::string number = text;
+  const auto q = number.find("\nq: ");
+  number.replace(q + 4, 1, "9");
+  expect_refused(number, "edited by hand or damaged");
+  expect_refused(text.substr(0, text.size() / 2), "missing as the last line");
+  expect_refused(text.substr(0, digest_line + 1), "missing as the last line");
+  expect_refused(text + "extra: 1\n", "missing as the last line");
+}
+
 TEST(SynthesisGainsIo, FreshnessFollowsInputHashes) {
   const auto dir = test::temp_dir("fresh");
   const auto design = dir / "design.yaml";
