@@ -1,10 +1,13 @@
 #include "controller_loop.hpp"
 
+#include <cstdio>
+
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/lockstep/plant_state_input.hpp"
 #include "fahv/lockstep/reference_window.hpp"
+#include "fahv/lockstep/rescue_feed.hpp"
 #include "fahv/run/controller_process.hpp"
 #include "fahv/transport/endpoint.hpp"
 
@@ -14,29 +17,20 @@ using namespace lockstep;
 
 namespace tn = transport::node;
 
-void run_controller_node(const NodeCommon& c) {
-  const auto& cfg = c.config;
-  run::ControllerProcess controller(cfg, c.gains);
+namespace {
 
-  transport::Participant participant(c.domain_id, std::string(tn::controller));
-  // u_k to the plant on the lockstep lane; observers (ROS 2 tools) and the
-  // recorder get it in batches.
-  transport::Writer<fahv_msgs::msg::Control> writer(participant, transport::Lane::lockstep);
-  ObserverFeeds<fahv_msgs::msg::ControlBatch> observers(participant);
-  transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant,
-                                                             transport::Lane::lockstep);
-  ReferenceWindow references(participant);  // r_k from the reference node's batch feed
-  PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::reference)},
-                  cfg.loop.peer_timeout_s);
-  guard.wait_matched({{&writer, {std::string(tn::plant)}},
-                      {&observers.batch_endpoint(), c.extra_subscribers},
-                      {&state_reader, {std::string(tn::plant)}},
-                      {&references.endpoint(), {std::string(tn::reference)}}},
-                     cfg.loop.startup_timeout_s);
-
-  std::uint64_t expected = 0;
+// The steps, from the state of step `expected` on, until the plant's last one.
+void fly(const PeerGuard& guard, transport::Reader<fahv_msgs::msg::PlantState>& state_reader,
+         ReferenceWindow& references, run::ControllerProcess& controller,
+         transport::Writer<fahv_msgs::msg::Control>& writer,
+         ObserverFeeds<fahv_msgs::msg::ControlBatch>& observers,
+         RescueFeed<fahv_msgs::msg::PlantStateBatch>& state_rescue, std::uint64_t& expected,
+         std::uint64_t& states) {
+  fahv_msgs::msg::PlantState received;
   for (;;) {
-    const run::StateSample x = take_plant_state(guard, state_reader, expected);
+    const run::StateSample x = take_plant_state(guard, state_reader, expected, &received);
+    state_rescue.keep(received);
+    ++states;
     if (x.status != run::PlantStatus::kRunning) break;
     const run::ReferenceSample& r = references.take(guard, x.step);
     run::ControlSample u;
@@ -52,6 +46,51 @@ void run_controller_node(const NodeCommon& c) {
     writer.publish(message);
     observers.add(message);
     ++expected;
+  }
+}
+
+}  // namespace
+
+void run_controller_node(const NodeCommon& c) {
+  const auto& cfg = c.config;
+  run::ControllerProcess controller(cfg, c.gains);
+
+  transport::Participant participant(c.domain_id, std::string(tn::controller));
+  // u_k to the plant on the lockstep lane; observers (ROS 2 tools) and the
+  // recorder get it in batches.
+  transport::Writer<fahv_msgs::msg::Control> writer(participant, transport::Lane::lockstep);
+  ObserverFeeds<fahv_msgs::msg::ControlBatch> observers(participant);
+  // The states received, for the recording should the plant die with some of
+  // them unsent to the recorder.
+  RescueFeed<fahv_msgs::msg::PlantStateBatch> state_rescue(participant);
+  transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant,
+                                                             transport::Lane::lockstep);
+  ReferenceWindow references(participant);  // r_k from the reference node's batch feed
+  PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::reference)},
+                  cfg.loop.peer_timeout_s);
+  guard.wait_matched({{&writer, {std::string(tn::plant)}},
+                      {&observers.batch_endpoint(), c.extra_subscribers},
+                      {&state_rescue.endpoint(), c.extra_subscribers},
+                      {&state_reader, {std::string(tn::plant)}},
+                      {&references.endpoint(), {std::string(tn::reference)}}},
+                     cfg.loop.startup_timeout_s);
+
+  std::uint64_t expected = 0;  // controls sent
+  std::uint64_t states = 0;    // plant states received
+  try {
+    fly(guard, state_reader, references, controller, writer, observers, state_rescue, expected,
+        states);
+  } catch (const LockstepError& e) {
+    if (e.exit_code() == app::kExitPeerLost) {
+      // Nothing flown is lost: what this node holds goes to the recorder.
+      std::fprintf(stderr,
+                   "controller_node: lost peer; flushing to the recorder what this node holds: "
+                   "plant states received %s, controls sent %s\n",
+                   steps_text(states).c_str(), steps_text(expected).c_str());
+      observers.finish(kLostPeerFlushTimeout);
+      state_rescue.send(kLostPeerFlushTimeout);
+    }
+    throw;
   }
   guard.disarm();
   writer.wait_for_acknowledgments(std::chrono::seconds(2));

@@ -8,6 +8,7 @@
 #include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/lockstep/reference_window.hpp"
+#include "fahv/lockstep/rescue_feed.hpp"
 #include "fahv/run/plant_process.hpp"
 #include "fahv/run/trace.hpp"
 #include "fahv/transport/endpoint.hpp"
@@ -31,6 +32,9 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
   transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant,
                                                              transport::Lane::lockstep);
   ObserverFeeds<fahv_msgs::msg::PlantStateBatch> state_observers(participant);
+  // The controls applied, for the recording should the controller die with
+  // some of them unsent to the recorder.
+  RescueFeed<fahv_msgs::msg::ControlBatch> control_rescue(participant);
   transport::Writer<rosgraph_msgs::msg::Clock> clock_writer(participant);
   transport::Reader<fahv_msgs::msg::Control> control_reader(participant, transport::Lane::lockstep);
   // r_k for the summary and the trace, from the reference node's batch feed.
@@ -46,6 +50,7 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
                   cfg.loop.peer_timeout_s);
   guard.wait_matched({{&state_writer, {std::string(tn::controller)}},
                       {&state_observers.batch_endpoint(), c.extra_subscribers},
+                      {&control_rescue.endpoint(), c.extra_subscribers},
                       {&clock_writer, with_extras({std::string(tn::reference)})},
                       {&control_reader, {std::string(tn::controller)}},
                       {&references.endpoint(), {std::string(tn::reference)}}},
@@ -69,38 +74,59 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
     }
   };
 
-  publish(plant.current());
-  for (;;) {
-    const run::StateSample x = plant.current();
-    if (plant.done()) {
+  std::uint64_t states = 0;    // states computed and published
+  std::uint64_t controls = 0;  // controls applied
+  try {
+    publish(plant.current());
+    ++states;
+    for (;;) {
+      const run::StateSample x = plant.current();
+      if (plant.done()) {
+        const run::ReferenceSample r = references.take(guard, x.step);
+        acc.add(x, r);
+        if (trace) trace->write(x, r, nullptr);
+        break;
+      }
+      const auto u_message = guard.take(
+          control_reader, [&x] { return "control for step " + std::to_string(x.step); },
+          tn::controller);
+      const auto u = from_message(u_message);
+      if (u.step != x.step) {
+        throw LockstepError("plant_node: expected control for step " + std::to_string(x.step) +
+                                ", received step " + std::to_string(u.step) +
+                                " from controller_node",
+                            app::kExitPeerLost);
+      }
+      // x_k+1 first: the bookkeeping of step k below overlaps the controller's work.
+      control_rescue.keep(u_message);
+      ++controls;
+      publish(plant.advance(u));
+      ++states;
       const run::ReferenceSample r = references.take(guard, x.step);
       acc.add(x, r);
-      if (trace) trace->write(x, r, nullptr);
-      break;
+      acc.add(u);
+      if (trace) trace->write(x, r, &u);
+      if (options.progress && x.step > 0 && x.step % progress_every == 0) {
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        std::fprintf(stderr,
+                     "[plant_node] t = %7.1f / %.0f s   e_V = %+9.4f ft/s   e_h = %+9.3f ft   "
+                     "%.2fx real time, %.0f steps/s\n",
+                     x.t, cfg.loop.horizon_s, acc.last_e_V(), acc.last_e_h(), x.t / wall,
+                     static_cast<double>(x.step) / wall);
+      }
     }
-    const auto u = from_message(guard.take(
-        control_reader, [&x] { return "control for step " + std::to_string(x.step); },
-        tn::controller));
-    if (u.step != x.step) {
-      throw LockstepError("plant_node: expected control for step " + std::to_string(x.step) +
-                              ", received step " + std::to_string(u.step) + " from controller_node",
-                          app::kExitPeerLost);
-    }
-    // x_k+1 first: the bookkeeping of step k below overlaps the controller's work.
-    publish(plant.advance(u));
-    const run::ReferenceSample r = references.take(guard, x.step);
-    acc.add(x, r);
-    acc.add(u);
-    if (trace) trace->write(x, r, &u);
-    if (options.progress && x.step > 0 && x.step % progress_every == 0) {
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  } catch (const LockstepError& e) {
+    if (e.exit_code() == app::kExitPeerLost) {
+      // Nothing flown is lost: what this node holds goes to the recorder.
       std::fprintf(stderr,
-                   "[plant_node] t = %7.1f / %.0f s   e_V = %+9.4f ft/s   e_h = %+9.3f ft   "
-                   "%.2fx real time, %.0f steps/s\n",
-                   x.t, cfg.loop.horizon_s, acc.last_e_V(), acc.last_e_h(), x.t / wall,
-                   static_cast<double>(x.step) / wall);
+                   "plant_node: lost peer; flushing to the recorder what this node holds: "
+                   "states computed %s, controls applied %s\n",
+                   steps_text(states).c_str(), steps_text(controls).c_str());
+      state_observers.finish(kLostPeerFlushTimeout);
+      control_rescue.send(kLostPeerFlushTimeout);
     }
+    throw;
   }
   guard.disarm();
   const double wall =

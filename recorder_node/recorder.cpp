@@ -25,6 +25,34 @@ namespace rec = fahv::recording;
 // lockstep nodes.
 constexpr auto kDrainPeriod = std::chrono::milliseconds(50);
 
+// After a lockstep peer was dropped: how long to wait for the survivors' last
+// samples (they notice the loss within their peer timeout, 1.5 s by default, or
+// then flush) when they have not all left.
+constexpr auto kSurvivorFlushWait = std::chrono::seconds(2);
+
+// Where the uint64 "step" of a fahvsim type is in its CDR body, if it has one.
+std::optional<std::size_t> step_offset_of(const std::string& ros_type) {
+  try {
+    return rec::fixed_field_offset(
+        rec::parse_ros2msg_schema(ros_type,
+                                  rec::build_ros2msg_schema(rec::default_idl_dir(), ros_type)),
+        "step");
+  } catch (const std::exception&) {
+    return std::nullopt;  // no step field (Clock)
+  }
+}
+
+// The little-endian uint64 at `body_offset` of a CDR message (XCDR1 LE, as
+// every fahvsim writer sends), if the message is long enough.
+std::optional<std::uint64_t> uint64_at(std::span<const std::byte> cdr, std::size_t body_offset) {
+  constexpr std::size_t kHeader = 4;
+  if (cdr.size() < kHeader + body_offset + 8) return std::nullopt;
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < 8; ++i)
+    v |= static_cast<std::uint64_t>(cdr[kHeader + body_offset + i]) << (8 * i);
+  return v;
+}
+
 template <typename Duration>
 Duration seconds(double s) {
   return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(s));
@@ -44,6 +72,7 @@ Recorder::Recorder(const RecorderOptions& options)
   participant_.set_peer_callback([this](const tr::PeerEvent& e) {
     if (e.kind == tr::PeerEvent::Kind::dropped && is_lockstep_node(e.name)) {
       std::lock_guard lock(peer_mutex_);
+      if (dropped_.empty()) dropped_at_ = Clock::now();
       dropped_.insert(e.name);
     }
   });
@@ -115,6 +144,7 @@ int Recorder::run() {
   std::string counts;
   for (const auto& s : streams_) {
     counts += (counts.empty() ? "" : ", ") + s.ros_topic + " " + std::to_string(s.count);
+    if (s.repeated > 0) counts += " (" + std::to_string(s.repeated) + " repeated steps left out)";
   }
   std::fprintf(stderr, "recorder_node: %s; wrote %s (%s).\n", reason.c_str(),
                writer_.path().c_str(), counts.c_str());
@@ -132,6 +162,15 @@ std::optional<std::string> Recorder::end_reason(Clock::time_point now, Clock::ti
     return std::nullopt;
   }
   if (auto dropped = first_dropped()) {
+    // The survivors flush what they hold (their own samples and what they
+    // received from the lost peer) when they notice the loss, within their
+    // peer timeout; record until they left or nothing came for a while.
+    Clock::time_point since;
+    {
+      std::lock_guard lock(peer_mutex_);
+      since = std::max(last_data, dropped_at_);
+    }
+    if (!all_writers_gone() && now - since < kSurvivorFlushWait) return std::nullopt;
     exit_code = app::kExitPeerLost;
     return "lockstep peer " + *dropped + " was lost (participant dropped) before the final state";
   }
@@ -180,6 +219,7 @@ void Recorder::add_stream(const std::string& dds, const std::string& type, tr::Q
   s.fahvsim = fahvsim;
   s.plant_state = dds == tr::topic::plant_state.dds_name;
   s.clock = dds == tr::topic::clock.dds_name;
+  if (fahvsim) s.step_offset = step_offset_of(ros_type);
   s.channel =
       writer_.add_channel(schema_for(ros_type), s.ros_topic, "cdr",
                           {{"offered_qos_profiles", tr::offered_qos_profiles_yaml(profile)}});
@@ -229,6 +269,14 @@ void Recorder::write_one(Stream& s, const std::vector<std::byte>& d, std::int64_
   if (!t && last_clock_ns_) t = last_clock_ns_;
   const std::uint64_t time =
       t.value_or(static_cast<std::uint64_t>(std::max<std::int64_t>(0, reception_ns)));
+  if (s.step_offset) {
+    const auto step = uint64_at(d, *s.step_offset);
+    if (step && s.last_step && *step <= *s.last_step) {
+      ++s.repeated;
+      return;
+    }
+    if (step) s.last_step = step;
+  }
   writer_.write(s.channel, ++s.sequence, time, time, d);
   ++s.count;
   if (s.plant_state && rec::uint8_at(d, plant_status_offset_).value_or(0) != 0) final_seen_ = true;

@@ -60,6 +60,13 @@ class Recorder {
     std::uint16_t channel = 0;
     std::uint32_t sequence = 0;
     std::uint64_t count = 0;
+    /// Where the sample's step number is (fahvsim types with a step): each
+    /// step is recorded once, the first time, in order; a survivor's rescue
+    /// of a lost peer's samples (lockstep/rescue_feed.hpp) overlaps what the
+    /// peer sent itself.
+    std::optional<std::size_t> step_offset;
+    std::optional<std::uint64_t> last_step;
+    std::uint64_t repeated = 0;  ///< samples of a step already recorded
     std::unique_ptr<transport::RawReader> reader;
   };
 
@@ -95,6 +102,7 @@ class Recorder {
   Clock::duration flush_period_;
   mutable std::mutex peer_mutex_;
   std::set<std::string> dropped_;
+  Clock::time_point dropped_at_{};  ///< when the first lockstep peer was dropped
 };
 
 }  // namespace fahv::recorder_node

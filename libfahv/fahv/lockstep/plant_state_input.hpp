@@ -1,5 +1,6 @@
 // The next plant state, as every node other than the plant reads it: exactly
-// step `expected`, or a LockstepError naming what arrived instead.
+// step `expected`, or a LockstepError naming what arrived instead. `received`,
+// if given, gets the message itself (kept for the recording: rescue_feed.hpp).
 #pragma once
 
 #include <string>
@@ -12,10 +13,13 @@ namespace fahv::lockstep {
 
 inline run::StateSample take_plant_state(const PeerGuard& guard,
                                          transport::Reader<fahv_msgs::msg::PlantState>& reader,
-                                         std::uint64_t expected) {
-  const auto x = from_message(guard.take(
+                                         std::uint64_t expected,
+                                         fahv_msgs::msg::PlantState* received = nullptr) {
+  const auto message = guard.take(
       reader, [expected] { return "plant state for step " + std::to_string(expected); },
-      transport::node::plant));
+      transport::node::plant);
+  if (received) *received = message;
+  const auto x = from_message(message);
   if (x.step != expected) {
     throw LockstepError(guard.name() + ": expected the plant state of step " +
                             std::to_string(expected) + ", received step " + std::to_string(x.step),

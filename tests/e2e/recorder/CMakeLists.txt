@@ -11,3 +11,13 @@ fahv_add_gtest(test_recorder_e2e
   DEPS fahv::app fahv::recording fahv::transport fahv_test_support LABEL e2e TIMEOUT 240)
 add_dependencies(test_recorder_e2e recorder_node plant_node reference_node controller_node synthesis_tool)
 target_compile_definitions(test_recorder_e2e PRIVATE FAHV_NODE="${FAHV_NODE_EXECUTABLE}")
+
+# kill -9 of each lockstep node: the recording holds every step flown up to the
+# fault; kill -9 of the recorder: fahv_bag recover gives an indexed file (DDS
+# domains 200-203).
+fahv_add_gtest(test_kill_flush_e2e
+  SOURCES kill_flush_e2e_test.cpp
+  DEPS fahv::app fahv::recording fahv_test_support LABEL e2e TIMEOUT 240)
+add_dependencies(test_kill_flush_e2e recorder_node plant_node reference_node controller_node
+  synthesis_tool fahv_bag)
+target_compile_definitions(test_kill_flush_e2e PRIVATE FAHV_NODE="${FAHV_NODE_EXECUTABLE}")
