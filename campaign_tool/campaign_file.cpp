@@ -115,7 +115,7 @@ CampaignSpec parse(const Section& root) {
   c.base_config = base.is_absolute() ? base : std::filesystem::path(c.file).parent_path() / base;
   c.cases = string_list(root, "cases", reference::case_names());
   c.controllers = string_list(root, "controllers", control::controller_names());
-  c.horizon_s = root.positive("horizon_s");
+  c.horizon_s = root.in_range("horizon_s", 1e-3, 3600.0, "s");
   for (const auto& d : string_list(root, "disturbance", {"off", "on"}))
     c.disturbance.push_back(d == "on");
   if (root.has("integrator")) {
@@ -130,26 +130,28 @@ CampaignSpec parse(const Section& root) {
   if (auto box = root.optional_section("box")) {
     for (std::size_t i = 0; i < kNumMultipliers; ++i) {
       const std::string n(model::Uncertainty::kCoefficients[i]);
-      c.half_width[i] = box->non_negative_or(n, c.half_width[i]);
-      if (c.half_width[i] >= 1.0) box->fail(n, text(c.half_width[i]), "a fraction in [0, 1)");
+      // The flown multipliers 1 +- w stay in sim.yaml's range [0.5, 1.5].
+      c.half_width[i] = box->in_range_or(n, c.half_width[i], 0.0, 0.5, "(fraction)");
     }
     box->finish();
   }
 
   const auto pass = root.section("pass");
-  c.pass.max_abs_e_V_ft_s = pass.positive("max_abs_e_V_ft_s");
-  c.pass.max_abs_e_h_ft = pass.positive("max_abs_e_h_ft");
+  c.pass.max_abs_e_V_ft_s = pass.in_range("max_abs_e_V_ft_s", 1e-9, 1e6, "ft/s");
+  c.pass.max_abs_e_h_ft = pass.in_range("max_abs_e_h_ft", 1e-9, 1e6, "ft");
   if (auto v = pass.optional_section("validity")) {
-    c.pass.validity.Phi_min = v->number_or("Phi_min", 0.0);
-    c.pass.validity.Phi_max = v->number_or("Phi_max", 1.0);
+    c.pass.validity.Phi_min = v->in_range_or("Phi_min", 0.0, 0.0, 10.0, "(fuel-to-air ratio)");
+    c.pass.validity.Phi_max = v->in_range_or("Phi_max", 1.0, 0.0, 10.0, "(fuel-to-air ratio)");
     if (!(c.pass.validity.Phi_min < c.pass.validity.Phi_max)) {
       v->fail("Phi_max", text(c.pass.validity.Phi_max), "a value above Phi_min");
     }
     if (v->has("delta_e_min_deg")) {
-      c.pass.validity.delta_e_min_rad = v->number("delta_e_min_deg") * model::kDegToRad;
+      c.pass.validity.delta_e_min_rad =
+          v->in_range("delta_e_min_deg", -90.0, 90.0, "deg") * model::kDegToRad;
     }
     if (v->has("delta_e_max_deg")) {
-      c.pass.validity.delta_e_max_rad = v->number("delta_e_max_deg") * model::kDegToRad;
+      c.pass.validity.delta_e_max_rad =
+          v->in_range("delta_e_max_deg", -90.0, 90.0, "deg") * model::kDegToRad;
     }
     if (!(c.pass.validity.delta_e_min_rad < c.pass.validity.delta_e_max_rad)) {
       v->fail("delta_e_max_deg", text(c.pass.validity.delta_e_max_rad * model::kRadToDeg),

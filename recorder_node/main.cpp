@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "fahv/app/command_line.hpp"
+#include "fahv/app/output_path.hpp"
 #include "fahv/recording/compression.hpp"
 #include "fahv/transport/signals.hpp"
 #include "recorder.hpp"
@@ -91,6 +92,9 @@ int main(int argc, char** argv) {
   return app::run_guarded("recorder_node", [&] {
     fahv::transport::install_stop_signals();
     options.mcap.compression = fahv::recording::parse_compression(compression);
+    // A folder, a missing folder or an existing file without --overwrite is a
+    // usage error naming the option, before any topic is matched.
+    fahv::app::require_writable_file("--out", options.out, options.mcap.overwrite);
     std::optional<rn::Recorder> recorder;
     try {
       recorder.emplace(options);

@@ -47,13 +47,17 @@ for exe in plant_node/plant_node reference_node/reference_node controller_node/c
 done
 fahv_config="$build/tools/config/fahv_config"
 eval "$("$fahv_config" exit-codes)" || die "cannot read the exit-code table from $fahv_config"
-# The whole run configuration is checked before anything is created.
-"$fahv_config" check "$config" || exit "$FAHV_EXIT_USAGE"
 recorder="$build/recorder_node/recorder_node"
 if ((record)) && [[ ! -x "$recorder" ]]; then
   say "recorder_node is not built: running without a recording"
   record=0
 fi
+# The whole run configuration, with the options the nodes will get, is checked
+# before anything is created: a bad value leaves no run folder.
+overrides=(--case "$case_name")
+[[ -n "$controller" ]] && overrides+=(--controller "$controller")
+[[ -n "$horizon" ]] && overrides+=(--horizon "$horizon")
+"$fahv_config" check "$config" "${overrides[@]}" || exit "$FAHV_EXIT_USAGE"
 if [[ -z "$controller" ]]; then
   controller="$("$fahv_config" get "$config" controller.name)" || exit "$FAHV_EXIT_USAGE"
 fi
@@ -67,9 +71,12 @@ if [[ -e "$out" && -n "$(ls -A "$out" 2>/dev/null)" ]]; then
 fi
 mkdir -p "$out/config" "$out/logs" || die "cannot create '$out'"
 out="$(cd "$out" && pwd)"
+# From here on a flight that fails is marked: FAILED in the run folder says why.
+mark_failed() { printf '%s\n' "$*" > "$out/FAILED"; }
 
 # The configuration used, self-contained: sim.yaml points at the copies.
-"$fahv_config" snapshot "$config" "$out/config" || exit "$FAHV_EXIT_USAGE"
+"$fahv_config" snapshot "$config" "$out/config" || {
+  mark_failed "never flown: the configuration could not be copied"; exit "$FAHV_EXIT_USAGE"; }
 run_config="$out/config/sim.yaml"
 vehicle="$out/config/vehicle.yaml"
 design="$out/config/design.yaml"
@@ -87,11 +94,18 @@ else
   if ((code != 0)); then
     tail -20 "$out/logs/synthesis_tool.log" >&2
     printf 'fly: error: synthesis_tool failed with code %d (log: %s)\n' "$code" "$out/logs/synthesis_tool.log" >&2
+    mark_failed "never flown: synthesis_tool failed with code $code (logs/synthesis_tool.log)"
     exit "$code"
   fi
   grep -E "r\*|eig\(Am\)|residual" "$out/logs/synthesis_tool.log" | head -8 | sed 's/^/  /'
 fi
-cp "$cache" "$out/gains.yaml"
+cp "$cache" "$out/gains.yaml" || { mark_failed "never flown: cannot copy $cache"; die "cannot copy $cache"; }
+# The nodes' own start-up rule (gains content digest, made for this vehicle),
+# before any node starts.
+if ! "$fahv_config" check "$run_config" --gains "$out/gains.yaml" "${overrides[@]}"; then
+  mark_failed "never flown: the gains file does not pass the nodes' check"
+  exit "$FAHV_EXIT_USAGE"
+fi
 
 # --- the processes ------------------------------------------------------------
 declare -A pid_name=()
@@ -157,7 +171,15 @@ done
 t1=$(date +%s.%N)
 trap - INT TERM
 
+# A node refusing its inputs (code USAGE) has flown nothing: no export, no plots.
+started=1
 if [[ -n "$failed" ]]; then
+  if ((failed_code == FAHV_EXIT_USAGE)); then
+    started=0
+    mark_failed "never flown: $failed refused its inputs (code $failed_code, logs/$failed.log)"
+  else
+    mark_failed "failed: $failed exited with code $failed_code (logs/$failed.log)"
+  fi
   say "FAILED: $failed exited with code $failed_code; last lines of its log:"
   tail -5 "$out/logs/$failed.log" | sed 's/^/  /' >&2
   for n in plant_node reference_node controller_node recorder_node; do
@@ -166,7 +188,7 @@ if [[ -n "$failed" ]]; then
 fi
 
 # --- recording, CSVs, plots ---------------------------------------------------
-if ((record)) && [[ -f "$out/recording.mcap" ]]; then
+if ((record && started)) && [[ -f "$out/recording.mcap" ]]; then
   bag="$build/tools/bag/fahv_bag"
   if [[ -x "$bag" ]]; then
     "$bag" info "$out/recording.mcap" > "$out/recording_info.txt" 2>&1 || true

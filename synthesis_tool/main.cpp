@@ -36,10 +36,14 @@ int main(int argc, char** argv) {
   auto* fresh_opt =
       app.add_option("--check-fresh", check_fresh,
                      "exit 0 if this gains file matches the current inputs, 6 if not");
-  app.add_option("--h", h, "trim altitude, ft (overrides the design file)");
-  app.add_option("--V", V, "trim speed, ft/s (overrides the design file)");
+  // The ranges of design.yaml's trim keys.
+  app.add_option("--h", h, "trim altitude, ft (overrides the design file)")
+      ->check(fahv::app::finite_range(0.0, 3e5, "ft"));
+  app.add_option("--V", V, "trim speed, ft/s (overrides the design file)")
+      ->check(fahv::app::finite_range(100.0, 3e4, "ft/s"));
   app.add_option("--gamma-deg", gamma_deg,
-                 "trim flight-path angle, deg (overrides the design file)");
+                 "trim flight-path angle, deg (overrides the design file)")
+      ->check(fahv::app::finite_range(-45.0, 45.0, "deg"));
   app.add_flag("--quiet", quiet, "print only errors");
   out_opt->excludes(fresh_opt);
   if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;

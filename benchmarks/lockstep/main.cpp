@@ -15,8 +15,10 @@
 
 #include "dds_roundtrip.hpp"
 #include "distributed_flight.hpp"
+#include "fahv/app/command_line.hpp"
 #include "fahv/model/vehicle_params.hpp"
 #include "fahv/run/inprocess_runner.hpp"
+#include "fahv/run/run_config.hpp"
 
 int main(int argc, char** argv) {
   if (int rc = fahv::bench::maybe_run_roundtrip_echo(argc, argv); rc >= 0) return rc;
@@ -25,10 +27,12 @@ int main(int argc, char** argv) {
   int repeat = 3;
   int domain = 91;
   std::string config = FAHV_DEFAULT_SIM;
-  app.add_option("--horizon", horizon, "simulated seconds per run (1 ms steps)");
-  app.add_option("--repeat", repeat, "runs of each kind, interleaved; the median is reported");
-  app.add_option("--domain", domain, "DDS domain id");
-  app.add_option("--config", config, "run configuration");
+  app.add_option("--horizon", horizon, "simulated seconds per run (1 ms steps)")
+      ->check(fahv::app::finite_range(0.01, fahv::run::kMaxHorizon_s, "s"));
+  app.add_option("--repeat", repeat, "runs of each kind, interleaved; the median is reported")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--config", config, "run configuration")->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   try {
     const auto dir = std::filesystem::temp_directory_path() /

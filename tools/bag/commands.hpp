@@ -16,4 +16,9 @@ int run_info(const std::filesystem::path& file, bool force_recovery, std::ostrea
 int run_export(const std::filesystem::path& file, const std::filesystem::path& dir,
                const std::vector<std::string>& topics, bool force_recovery, std::ostream& out);
 
+// Rewrites the readable part of `in` (e.g. cut by kill -9 of the recorder) as
+// a complete, indexed MCAP file `out_file` (which must not exist).
+int run_recover(const std::filesystem::path& in, const std::filesystem::path& out_file,
+                std::ostream& out);
+
 }  // namespace fahv::bag

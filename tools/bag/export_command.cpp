@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "fahv/app/output_path.hpp"
 #include "fahv/recording/cdr_decoder.hpp"
 #include "fahv/recording/mcap_reader.hpp"
 
@@ -54,8 +55,12 @@ struct TopicOut {
 
 }  // namespace
 
-int run_export(const std::filesystem::path& file, const std::filesystem::path& dir,
-               const std::vector<std::string>& topics, bool force_recovery, std::ostream& out) {
+namespace {
+
+int export_csv(const std::filesystem::path& file, const std::filesystem::path& dir,
+               const std::vector<std::string>& topics, bool force_recovery, std::ostream& out,
+               std::map<std::string, std::unique_ptr<TopicOut>>& by_topic) {
+  app::require_writable_dir("--csv", dir);
   const McapReader reader(file, force_recovery ? ReadMode::force_recovery : ReadMode::automatic);
   const McapSummary& s = reader.summary();
   if (s.source == SummarySource::recovery)
@@ -68,7 +73,6 @@ int run_export(const std::filesystem::path& file, const std::filesystem::path& d
     throw std::runtime_error("Cannot create the CSV folder '" + dir.string() +
                              "': " + ec.message() + ".");
 
-  std::map<std::string, std::unique_ptr<TopicOut>> by_topic;
   std::map<std::uint16_t, TopicOut*> by_channel;
   for (const auto& [id, ch] : s.channels) {
     if (!wanted.empty() && !wanted.count(ch.topic)) continue;
@@ -125,6 +129,9 @@ int run_export(const std::filesystem::path& file, const std::filesystem::path& d
     }
     line += '\n';
     t.file << line;
+    if (!t.file)  // a full disk: stop at once, the caller removes the files
+      throw std::runtime_error("Cannot write the CSV file '" + t.path.string() + "' (row " +
+                               std::to_string(t.rows + 1) + ").");
     ++t.rows;
   });
   for (auto& [topic, t] : by_topic) {
@@ -134,6 +141,28 @@ int run_export(const std::filesystem::path& file, const std::filesystem::path& d
         << t->flattener->columns().size() + 1 << " columns)\n";
   }
   return 0;
+}
+
+}  // namespace
+
+int run_export(const std::filesystem::path& file, const std::filesystem::path& dir,
+               const std::vector<std::string>& topics, bool force_recovery, std::ostream& out) {
+  std::map<std::string, std::unique_ptr<TopicOut>> by_topic;
+  try {
+    return export_csv(file, dir, topics, force_recovery, out, by_topic);
+  } catch (const std::exception& e) {
+    // No CSV file is left cut short: every file this export created goes.
+    std::string removed;
+    for (auto& [topic, t] : by_topic) {
+      if (!t) continue;
+      t->file.close();
+      std::error_code ec;
+      if (std::filesystem::remove(t->path, ec)) removed += " " + t->path.filename().string();
+    }
+    if (removed.empty()) throw;
+    throw std::runtime_error(std::string(e.what()) +
+                             " Removed the incomplete CSV files:" + removed + ".");
+  }
 }
 
 }  // namespace fahv::bag

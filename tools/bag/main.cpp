@@ -1,6 +1,7 @@
 // fahv_bag: inspect and export fahvsim MCAP recordings.
 //   fahv_bag info RUN.mcap|RUN_DIR [--recover]
 //   fahv_bag export RUN.mcap|RUN_DIR --csv DIR [--topic /fahv/plant/state ...] [--recover]
+//   fahv_bag recover IN.mcap|RUN_DIR OUT.mcap   rewrite a cut recording, indexed
 // A run folder (fly.sh's) stands for its recording.mcap.
 // Exit codes: fahv/app/exit_codes.hpp (2: no such file or a bad option).
 #include <filesystem>
@@ -54,9 +55,16 @@ int main(int argc, char** argv) {
   exp->add_option("--topic", topics, "Export only this topic (repeatable)");
   exp->add_flag("--recover", export_recover, "Ignore the summary and scan the data section");
 
+  std::string recover_in, recover_out;
+  auto* rec = app.add_subcommand(
+      "recover", "Rewrite a recording cut short (no footer) as a complete, indexed MCAP file");
+  rec->add_option("in", recover_in, "MCAP file or run folder")->required();
+  rec->add_option("out", recover_out, "MCAP file to write (must not exist)")->required();
+
   if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;
   return fahv::app::run_guarded("fahv_bag", [&] {
     if (*info) return fahv::bag::run_info(recording_of(info_file), info_recover, std::cout);
+    if (*rec) return fahv::bag::run_recover(recording_of(recover_in), recover_out, std::cout);
     return fahv::bag::run_export(recording_of(export_file), csv_dir, topics, export_recover,
                                  std::cout);
   });

@@ -1,6 +1,10 @@
 // fahv_config: configuration files as the project's own reader sees them, for
 // scripts (fly.sh) that must not parse YAML by hand.
-//   fahv_config check SIM.yaml            validate a run configuration (strict)
+//   fahv_config check SIM.yaml [--case C] [--controller N] [--horizon S] [--gains G]
+//                                         validate a run configuration (strict) with
+//                                         the options a flight would override it
+//                                         with; with --gains, also the gains file
+//                                         exactly as every node checks it
 //   fahv_config get FILE KEY.PATH         print one scalar, e.g. controller.name
 //   fahv_config snapshot SIM.yaml DIR     copy the run configuration and the
 //                                         vehicle and design files it names into
@@ -16,6 +20,7 @@
 
 #include "fahv/app/command_line.hpp"
 #include "fahv/config/yaml_reader.hpp"
+#include "fahv/run/flight_inputs.hpp"
 #include "fahv/run/run_config.hpp"
 #include "fahv/run/run_snapshot.hpp"
 
@@ -44,7 +49,18 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string file, key, dir;
   auto* check = app.add_subcommand("check", "validate a run configuration (sim.yaml)");
-  check->add_option("file", file, "run configuration")->required()->check(CLI::ExistingFile);
+  // The flight options of the nodes (run/flight_inputs.hpp): the same checks.
+  fahv::run::FlightArgs flight;
+  check->add_option("file", flight.config_file, "run configuration")
+      ->required()
+      ->check(CLI::ExistingFile);
+  check->add_option("--gains", flight.gains_file, "also check this gains file as the nodes do")
+      ->check(CLI::ExistingFile);
+  check->add_option("--case", flight.reference_case, "case1 | case2");
+  check->add_option("--controller", flight.controller, "controller name");
+  check->add_option("--horizon", flight.horizon_s, "horizon, s")
+      ->check(
+          fahv::app::finite_range(fahv::run::kMinControlPeriod_s, fahv::run::kMaxHorizon_s, "s"));
   auto* get = app.add_subcommand("get", "print one scalar value");
   get->add_option("file", file, "YAML file")->required()->check(CLI::ExistingFile);
   get->add_option("key", key, "dotted key path, e.g. controller.name")->required();
@@ -56,7 +72,12 @@ int main(int argc, char** argv) {
 
   return fahv::app::run_guarded("fahv_config", [&] {
     if (*check) {
-      fahv::run::load_run_config(file);
+      if (flight.gains_file.empty()) {
+        fahv::run::load_run_config(flight.config_file,
+                                   {flight.reference_case, flight.controller, flight.horizon_s});
+      } else {
+        fahv::run::load_flight_inputs(flight);
+      }
     } else if (*get) {
       std::cout << get_scalar(file, key) << "\n";
     } else if (*snap) {

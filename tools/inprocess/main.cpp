@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;
   return fahv::app::run_guarded("fahv_inprocess", [&] {
     const run::FlightInputs in = run::load_flight_inputs(args);
+    run::require_outputs_writable(outputs);
     run::InProcessOptions opt;
     if (!outputs.trace_file.empty()) opt.trace_file = outputs.trace_file;
     if (!quiet) {

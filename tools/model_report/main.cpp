@@ -57,6 +57,7 @@ void print_point(const fahv::model::VehicleParams& p, const std::string& title,
 }  // namespace
 
 int main(int argc, char** argv) {
+  using fahv::app::finite_range;
   CLI::App app{
       "Print the FAHV model (Hu et al. 2012, Eq. 1) at the Table 1 point and at a given point"};
   std::string vehicle_file = FAHV_DEFAULT_VEHICLE;
@@ -70,17 +71,27 @@ int main(int argc, char** argv) {
   app.add_flag("--jacobians", jacobians, "also print the exact Jacobians A and B");
   auto* pt =
       app.add_flag("--point", have_point, "also evaluate at the point given by the options below");
-  app.add_option("--h", h, "altitude, ft")->needs(pt);
-  app.add_option("--V", V, "speed, ft/s")->needs(pt);
-  app.add_option("--alpha-deg", alpha_deg, "angle of attack, deg")->needs(pt);
-  app.add_option("--theta-deg", theta_deg, "pitch angle, deg")->needs(pt);
-  app.add_option("--Q-deg-s", Q_deg_s, "pitch rate, deg/s")->needs(pt);
-  app.add_option("--Phi", Phi, "fuel-to-air ratio")->needs(pt);
-  app.add_option("--delta-e-deg", delta_e_deg, "elevator deflection, deg")->needs(pt);
+  app.add_option("--h", h, "altitude, ft")->needs(pt)->check(finite_range(-1e4, 1e6, "ft"));
+  app.add_option("--V", V, "speed, ft/s")->needs(pt)->check(finite_range(1.0, 1e5, "ft/s"));
+  app.add_option("--alpha-deg", alpha_deg, "angle of attack, deg")
+      ->needs(pt)
+      ->check(finite_range(-90.0, 90.0, "deg"));
+  app.add_option("--theta-deg", theta_deg, "pitch angle, deg")
+      ->needs(pt)
+      ->check(finite_range(-180.0, 180.0, "deg"));
+  app.add_option("--Q-deg-s", Q_deg_s, "pitch rate, deg/s")
+      ->needs(pt)
+      ->check(finite_range(-1e4, 1e4, "deg/s"));
+  app.add_option("--Phi", Phi, "fuel-to-air ratio")->needs(pt)->check(finite_range(0.0, 10.0, ""));
+  app.add_option("--delta-e-deg", delta_e_deg, "elevator deflection, deg")
+      ->needs(pt)
+      ->check(finite_range(-90.0, 90.0, "deg"));
   app.add_option("--eta1", eta1, "first elastic coordinate (default: static deflection)")
-      ->needs(pt);
+      ->needs(pt)
+      ->check(finite_range(-1e3, 1e3, ""));
   app.add_option("--eta2", eta2, "second elastic coordinate (default: static deflection)")
-      ->needs(pt);
+      ->needs(pt)
+      ->check(finite_range(-1e3, 1e3, ""));
   if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;
 
   return fahv::app::run_guarded("fahv_model_report", [&] {

@@ -33,9 +33,7 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
 }
 
 CLI::Validator finite_range(double min, double max, const std::string& unit) {
-  std::ostringstream range;
-  range << "[" << min << ", " << max << "] " << unit;
-  const std::string expected = range.str();
+  const std::string expected = config::range_text(min, max, unit);
   return CLI::Validator(
       [min, max, expected](std::string& text) -> std::string {
         char* end = nullptr;

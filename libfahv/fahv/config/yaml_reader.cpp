@@ -57,6 +57,14 @@ void reject_duplicate_keys(const YAML::Node& node, const std::string& file,
   if (!node.IsMap()) return;
   std::map<std::string, int> seen;  // key -> line (1-based)
   for (const auto& pair : node) {
+    if (!pair.first.IsScalar()) {
+      throw ConfigError(file + ": a key at line " + std::to_string(pair.first.Mark().line + 1) +
+                        (prefix.empty() ? std::string() : " in '" + prefix + "'") + " is a " +
+                        (pair.first.IsSequence() ? "sequence"
+                         : pair.first.IsMap()    ? "map"
+                                                 : "null") +
+                        ": expected a plain name");
+    }
     const std::string key = pair.first.Scalar();
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     const int line = pair.first.Mark().line + 1;
@@ -198,6 +206,47 @@ double Section::non_negative_or(const std::string& key, double fallback) const {
   return non_negative(key);
 }
 
+double Section::in_range(const std::string& key, double min, double max,
+                         const std::string& unit) const {
+  const std::string expected = "a number in " + range_text(min, max, unit);
+  const double v = scalar_number(key, require(key, expected), expected);
+  if (!(v >= min && v <= max)) fail(key, node_[key].Scalar(), expected);
+  return v;
+}
+
+double Section::in_range_or(const std::string& key, double fallback, double min, double max,
+                            const std::string& unit) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return fallback;
+  }
+  return in_range(key, min, max, unit);
+}
+
+std::int64_t Section::integer_in(const std::string& key, std::int64_t min, std::int64_t max) const {
+  const std::string expected =
+      "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  const YAML::Node n = require(key, expected);
+  if (!n.IsScalar()) fail(key, describe(n), expected);
+  const std::string& text = n.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || v < min || v > max) {
+    fail(key, text, expected);
+  }
+  return v;
+}
+
+std::int64_t Section::integer_in_or(const std::string& key, std::int64_t fallback, std::int64_t min,
+                                    std::int64_t max) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return fallback;
+  }
+  return integer_in(key, min, max);
+}
+
 std::int64_t Section::integer(const std::string& key) const {
   const std::string expected = "an integer";
   const YAML::Node n = require(key, expected);
@@ -314,6 +363,18 @@ void Section::finish() const {
                         "' (known keys here: " + join(known) + ")");
     }
   }
+}
+
+std::string number_text(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+std::string range_text(double min, double max, const std::string& unit) {
+  std::string out = "[" + number_text(min) + ", " + number_text(max) + "]";
+  if (!unit.empty()) out += " " + unit;
+  return out;
 }
 
 std::string join(const std::vector<std::string>& items) {

@@ -53,7 +53,16 @@ class Section {
   double number_or(const std::string& key, double fallback) const;
   double positive_or(const std::string& key, double fallback) const;
   double non_negative_or(const std::string& key, double fallback) const;
+  /// A finite number in [min, max] (in `unit`, for the message); the error
+  /// names the file, key, value and the range: "expected a number in [a, b] s".
+  double in_range(const std::string& key, double min, double max, const std::string& unit) const;
+  double in_range_or(const std::string& key, double fallback, double min, double max,
+                     const std::string& unit) const;
   std::int64_t integer(const std::string& key) const;
+  /// An integer in [min, max].
+  std::int64_t integer_in(const std::string& key, std::int64_t min, std::int64_t max) const;
+  std::int64_t integer_in_or(const std::string& key, std::int64_t fallback, std::int64_t min,
+                             std::int64_t max) const;
   std::int64_t integer_or(const std::string& key, std::int64_t fallback) const;
   bool boolean(const std::string& key) const;
   bool boolean_or(const std::string& key, bool fallback) const;
@@ -94,6 +103,12 @@ class Section {
 
 /// Text of a scalar node for messages ("<sequence>", "<map>" otherwise).
 std::string describe(const YAML::Node& n);
+
+/// "[min, max] unit" (6 significant digits), as every range check words it.
+std::string range_text(double min, double max, const std::string& unit);
+
+/// A number as a message shows it (6 significant digits).
+std::string number_text(double v);
 
 /// "a, b, c": the lists of choices and known names in error messages.
 std::string join(const std::vector<std::string>& items);

@@ -25,10 +25,10 @@ ModelFollowing model_following(const gains::Gains& g, const ControllerInput& in)
 Saturation load_saturation(const config::Section& section) {
   Saturation s;
   s.enabled = section.boolean("enabled");
-  s.Phi_min = section.number("Phi_min");
-  s.Phi_max = section.number("Phi_max");
-  s.delta_e_min_rad = section.number("delta_e_min_deg") * model::kDegToRad;
-  s.delta_e_max_rad = section.number("delta_e_max_deg") * model::kDegToRad;
+  s.Phi_min = section.in_range("Phi_min", 0.0, 10.0, "(fuel-to-air ratio)");
+  s.Phi_max = section.in_range("Phi_max", 0.0, 10.0, "(fuel-to-air ratio)");
+  s.delta_e_min_rad = section.in_range("delta_e_min_deg", -90.0, 90.0, "deg") * model::kDegToRad;
+  s.delta_e_max_rad = section.in_range("delta_e_max_deg", -90.0, 90.0, "deg") * model::kDegToRad;
   if (!(s.Phi_min < s.Phi_max)) {
     section.fail("Phi_max", std::to_string(s.Phi_max), "a value above Phi_min");
   }

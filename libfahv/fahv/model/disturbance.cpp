@@ -59,7 +59,7 @@ Disturbance load_disturbance(const config::Section& section) {
     d.waveform = term->choice("waveform", {"sin", "cos"}) == "sin"
                      ? DisturbanceTerm::Waveform::kSin
                      : DisturbanceTerm::Waveform::kCos;
-    d.amplitude = term->number("amplitude");
+    d.amplitude = term->in_range("amplitude", -1e4, 1e4, "(in its unit)");
     const auto choices = units_for(i);
     std::vector<std::string> names;
     for (const auto& c : choices) names.emplace_back(c.name);
@@ -67,8 +67,8 @@ Disturbance load_disturbance(const config::Section& section) {
     for (const auto& c : choices) {
       if (d.unit == c.name) d.amplitude_si = d.amplitude * c.to_si;
     }
-    d.omega_rad_s = term->non_negative("omega_rad_s");
-    d.phase_rad = term->number_or("phase_rad", 0.0);
+    d.omega_rad_s = term->in_range("omega_rad_s", 0.0, 1e3, "rad/s");
+    d.phase_rad = term->in_range_or("phase_rad", 0.0, -7.0, 7.0, "rad");
     term->finish();
   }
   section.finish();

@@ -34,7 +34,7 @@ Uncertainty load_uncertainty(const config::Section& section) {
   Uncertainty u;
   for (std::size_t i = 0; i < Uncertainty::kCoefficients.size(); ++i) {
     const std::string key(Uncertainty::kCoefficients[i]);
-    u.multiplier[i] = section.positive_or(key, 1.0);
+    u.multiplier[i] = section.in_range_or(key, 1.0, 0.5, 1.5, "(multiplier, 1 = nominal)");
   }
   section.finish();
   return u;

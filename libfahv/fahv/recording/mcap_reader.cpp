@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <span>
 #include <stdexcept>
@@ -351,6 +352,14 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
     ByteReader p(bytes(pos, kRecordPrefix));
     const auto op = static_cast<Opcode>(p.get<std::uint8_t>("opcode"));
     const auto len = p.get<std::uint64_t>("length");
+    if (pos == sizeof kMcapMagic && op != Opcode::header) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02x", static_cast<unsigned>(op));
+      throw std::runtime_error(std::string("the first record after the magic bytes (opcode ") +
+                               code +
+                               ") is not a Header: not an MCAP recording, or damaged "
+                               "at its start");
+    }
     if (len > data_end_ - pos - kRecordPrefix) {
       stop = "the file ends inside a record";
       break;
@@ -375,6 +384,10 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
       handle.inner(op, r);
     }
     pos += kRecordPrefix + len;
+  }
+  if (pos == sizeof kMcapMagic) {
+    throw std::runtime_error("no complete record after the magic bytes (" + stop +
+                             "): nothing to read");
   }
   if (build_summary) {
     s.readable_bytes = pos;

@@ -20,20 +20,18 @@ ReferenceSettings load_reference_settings(const config::Section& section) {
   ReferenceSettings s;
   s.which = *parse_case(section.choice("case", case_names()));
   const auto pf = section.section("prefilter");
-  s.prefilter_zeta = pf.positive("zeta");
-  s.prefilter_omega_n_rad_s = pf.positive("omega_n_rad_s");
+  s.prefilter_zeta = pf.in_range("zeta", 0.01, 100.0, "(damping ratio)");
+  s.prefilter_omega_n_rad_s = pf.in_range("omega_n_rad_s", 1e-4, 10.0, "rad/s");
   pf.finish();
   const auto c1 = section.section("case1");
-  s.case1_climb_ft = c1.number("climb_ft");
-  s.case1_qbar_psf = c1.positive("qbar_psf");
+  s.case1_climb_ft = c1.in_range("climb_ft", -5e4, 5e4, "ft");
+  s.case1_qbar_psf = c1.in_range("qbar_psf", 10.0, 1e5, "lbf/ft^2");
   c1.finish();
   const auto c2 = section.section("case2");
-  s.case2_step_V_ft_s = c2.number("step_V_ft_s");
-  s.case2_step_h_ft = c2.number("step_h_ft");
+  s.case2_step_V_ft_s = c2.in_range("step_V_ft_s", -5e3, 5e3, "ft/s");
+  s.case2_step_h_ft = c2.in_range("step_h_ft", -5e4, 5e4, "ft");
   c2.finish();
-  const auto sub = section.integer_or("substeps", 0);
-  if (sub < 0 || sub > 1000)
-    section.fail("substeps", std::to_string(sub), "an integer in [0, 1000]");
+  const auto sub = section.integer_in_or("substeps", 0, 0, 1000);
   s.substeps = static_cast<int>(sub);
   section.finish();
   return s;

@@ -3,6 +3,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "fahv/app/command_line.hpp"
+#include "fahv/app/output_path.hpp"
 #include "fahv/gains/provenance.hpp"
 
 namespace fahv::run {
@@ -16,7 +18,8 @@ void add_flight_options(CLI::App& app, FlightArgs& args, const std::string& defa
       ->check(CLI::ExistingFile);
   app.add_option("--case", args.reference_case, "case1 | case2 (default: the configuration's)");
   app.add_option("--controller", args.controller, "controller name (default: the configuration's)");
-  app.add_option("--horizon", args.horizon_s, "horizon, s (default: the configuration's)");
+  app.add_option("--horizon", args.horizon_s, "horizon, s (default: the configuration's)")
+      ->check(app::finite_range(kMinControlPeriod_s, kMaxHorizon_s, "s"));
 }
 
 void add_output_options(CLI::App& app, FlightOutputs& outputs) {
@@ -33,6 +36,14 @@ void write_text(const std::string& file, const std::string& text) {
   if (!out) throw std::runtime_error(file + ": cannot write the run summary");
 }
 }  // namespace
+
+void require_outputs_writable(const FlightOutputs& outputs) {
+  if (!outputs.trace_file.empty()) app::require_writable_file("--trace", outputs.trace_file);
+  if (!outputs.summary_json.empty())
+    app::require_writable_file("--summary-json", outputs.summary_json);
+  if (!outputs.summary_txt.empty())
+    app::require_writable_file("--summary-txt", outputs.summary_txt);
+}
 
 void write_summary_files(const RunSummary& summary, const FlightOutputs& outputs) {
   if (!outputs.summary_json.empty()) write_text(outputs.summary_json, summary.to_json());

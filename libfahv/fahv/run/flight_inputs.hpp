@@ -44,6 +44,10 @@ struct FlightOutputs {
 /// --trace, --summary-json, --summary-txt.
 void add_output_options(CLI::App& app, FlightOutputs& outputs);
 
+/// Throws config::ConfigError naming the option and the path for the first
+/// output that cannot be written, before anything is flown.
+void require_outputs_writable(const FlightOutputs& outputs);
+
 /// Writes the summary files that were asked for; throws std::runtime_error
 /// naming the file when one cannot be written.
 void write_summary_files(const RunSummary& summary, const FlightOutputs& outputs);

@@ -34,27 +34,38 @@ std::filesystem::path resolve(const std::filesystem::path& base, const std::stri
 
 sim::CvodeSettings load_cvode(const config::Section& s) {
   sim::CvodeSettings c;
-  c.rtol = s.positive("rtol");
+  c.rtol = s.in_range("rtol", 1e-14, 1e-2, "(relative tolerance)");
   const auto atol = s.section("atol");
   for (int i = 0; i < model::kNumStates; ++i) {
-    c.atol(i) = atol.positive(std::string(model::kStateNames[static_cast<std::size_t>(i)]));
+    c.atol(i) = atol.in_range(std::string(model::kStateNames[static_cast<std::size_t>(i)]), 1e-20,
+                              1.0, "(in the state's unit)");
   }
   atol.finish();
-  const auto max_steps = s.integer("max_steps");
-  if (max_steps < 1) s.fail("max_steps", std::to_string(max_steps), "a positive integer");
-  c.max_steps = static_cast<long>(max_steps);
-  c.max_step_s = s.non_negative_or("max_step_s", 0.0);
+  c.max_steps = static_cast<long>(s.integer_in("max_steps", 1, 10000000));
+  c.max_step_s = s.in_range_or("max_step_s", 0.0, 0.0, 1.0, "s (0 = no limit)");
   s.finish();
   return c;
 }
 
 sim::ErkSettings load_erk(const config::Section& s) {
   sim::ErkSettings e;
-  const auto n = s.integer("substeps");
-  if (n < 1 || n > 1000) s.fail("substeps", std::to_string(n), "an integer in [1, 1000]");
-  e.substeps = static_cast<int>(n);
+  e.substeps = static_cast<int>(s.integer_in("substeps", 1, 1000));
   s.finish();
   return e;
+}
+
+// A horizon of at least one control period and at most kMaxSteps of them.
+template <typename Fail>
+void check_horizon(double horizon_s, double period_s, Fail fail) {
+  const std::string value = config::number_text(horizon_s);
+  if (horizon_s < period_s) {
+    fail(value, "at least one loop.control_period_s = " + config::number_text(period_s) +
+                    " s (the flight would have no step)");
+  }
+  if (horizon_s / period_s > static_cast<double>(kMaxSteps)) {
+    fail(value, "at most " + config::number_text(static_cast<double>(kMaxSteps)) +
+                    " control periods of " + config::number_text(period_s) + " s");
+  }
 }
 
 }  // namespace
@@ -69,18 +80,21 @@ RunConfig load_run_config(const std::filesystem::path& file, const RunOverrides&
   rc.design_file = resolve(file, root.string("design_file"));
 
   const auto loop = root.section("loop");
-  rc.loop.control_period_s = loop.positive("control_period_s");
-  rc.loop.horizon_s = loop.positive("horizon_s");
-  rc.loop.startup_timeout_s = loop.positive("startup_timeout_s");
-  rc.loop.peer_timeout_s = loop.positive("peer_timeout_s");
-  rc.loop.progress_interval_s = loop.positive("progress_interval_s");
-  rc.loop.clock_period_s = loop.positive("clock_period_s");
+  rc.loop.control_period_s =
+      loop.in_range("control_period_s", kMinControlPeriod_s, kMaxControlPeriod_s, "s");
+  rc.loop.horizon_s = loop.in_range("horizon_s", kMinControlPeriod_s, kMaxHorizon_s, "s");
+  check_horizon(rc.loop.horizon_s, rc.loop.control_period_s,
+                [&](const std::string& value, const std::string& expected) {
+                  loop.fail("horizon_s", value, expected);
+                });
+  rc.loop.startup_timeout_s =
+      loop.in_range("startup_timeout_s", 0.1, kMaxTimeout_s, "s (wall time)");
+  rc.loop.peer_timeout_s = loop.in_range("peer_timeout_s", 0.1, kMaxTimeout_s, "s (wall time)");
+  rc.loop.progress_interval_s =
+      loop.in_range("progress_interval_s", kMinControlPeriod_s, kMaxHorizon_s, "s");
+  rc.loop.clock_period_s = loop.in_range("clock_period_s", kMinControlPeriod_s, 10.0, "s");
   {
-    auto text = [](double v) {
-      std::ostringstream o;
-      o << v;
-      return o.str();
-    };
+    const auto text = config::number_text;
     const double ratio = rc.loop.clock_period_s / rc.loop.control_period_s;
     if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
       loop.fail("clock_period_s", text(rc.loop.clock_period_s),
@@ -96,13 +110,17 @@ RunConfig load_run_config(const std::filesystem::path& file, const RunOverrides&
   }
   loop.finish();
   if (overrides.horizon_s) {
-    if (!(*overrides.horizon_s > 0.0) || !std::isfinite(*overrides.horizon_s)) {
-      std::ostringstream v;
-      v << *overrides.horizon_s;
-      throw config::ConfigError("--horizon " + v.str() +
-                                ": expected a positive, finite number of seconds");
+    // The same rule as loop.horizon_s, worded for the option.
+    const double h = *overrides.horizon_s;
+    auto fail = [](const std::string& value, const std::string& expected) {
+      throw config::ConfigError("--horizon " + value + ": expected " + expected);
+    };
+    if (!(h >= kMinControlPeriod_s && h <= kMaxHorizon_s)) {
+      fail(config::number_text(h),
+           "a number in " + config::range_text(kMinControlPeriod_s, kMaxHorizon_s, "s"));
     }
-    rc.loop.horizon_s = *overrides.horizon_s;
+    check_horizon(h, rc.loop.control_period_s, fail);
+    rc.loop.horizon_s = h;
   }
 
   const auto plant = root.section("plant");
@@ -112,7 +130,7 @@ RunConfig load_run_config(const std::filesystem::path& file, const RunOverrides&
   }
   rc.plant.integrator.cvode = load_cvode(plant.section("cvode"));
   if (auto erk = plant.optional_section("erk")) rc.plant.integrator.erk = load_erk(*erk);
-  rc.plant.alpha_limit_rad = plant.positive("alpha_limit_deg") * model::kDegToRad;
+  rc.plant.alpha_limit_rad = plant.in_range("alpha_limit_deg", 1.0, 90.0, "deg") * model::kDegToRad;
   rc.plant.uncertainty = model::load_uncertainty(plant.section("uncertainty"));
   rc.plant.disturbance = model::load_disturbance(plant.section("disturbance"));
   plant.finish();

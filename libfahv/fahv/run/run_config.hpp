@@ -3,6 +3,7 @@
 // start-up by every node and by the in-process runner, validated, never again.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -18,6 +19,16 @@
 namespace fahv::run {
 
 inline constexpr const char* kRunSchema = "fahvsim.sim/1";
+
+// The ranges of the loop settings (sim.yaml and the options that override it).
+// A period below 10 us is far below any dynamics of the model and would make
+// step counts explode; above 0.1 s the elastic modes (16.5, 20 rad/s) are not
+// resolved. An hour of simulated time is 12 times the paper's horizon.
+inline constexpr double kMinControlPeriod_s = 1e-5;
+inline constexpr double kMaxControlPeriod_s = 0.1;
+inline constexpr double kMaxHorizon_s = 3600.0;
+inline constexpr std::uint64_t kMaxSteps = 100'000'000;  ///< horizon / period
+inline constexpr double kMaxTimeout_s = 3600.0;          ///< start-up and peer timeouts
 
 struct LoopSettings {
   double control_period_s = 1e-3;

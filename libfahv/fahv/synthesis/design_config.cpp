@@ -7,9 +7,14 @@ namespace fahv::synthesis {
 namespace {
 
 // Reads a [min, max] pair with min < max.
-void read_bounds(const config::Section& s, const std::string& key, double factor, double& lo,
-                 double& hi) {
+void read_bounds(const config::Section& s, const std::string& key, double min, double max,
+                 const std::string& unit, double factor, double& lo, double& hi) {
   const auto v = s.numbers(key, 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (!(v[i] >= min && v[i] <= max))
+      s.fail(key + "[" + std::to_string(i) + "]", config::number_text(v[i]),
+             "a number in " + config::range_text(min, max, unit));
+  }
   if (!(v[0] < v[1]))
     s.fail(key, std::to_string(v[0]) + ", " + std::to_string(v[1]), "[min, max] with min < max");
   lo = v[0] * factor;
@@ -19,11 +24,11 @@ void read_bounds(const config::Section& s, const std::string& key, double factor
 // A mapping with one positive number per state (or input) name.
 template <std::size_t N, typename Vec>
 Vec read_named_positive(const config::Section& parent, const std::string& key,
-                        const std::array<std::string_view, N>& names) {
+                        const std::array<std::string_view, N>& names, const std::string& unit) {
   const config::Section s = parent.section(key);
   Vec out;
   for (std::size_t i = 0; i < N; ++i)
-    out(static_cast<Eigen::Index>(i)) = s.positive(std::string(names[i]));
+    out(static_cast<Eigen::Index>(i)) = s.in_range(std::string(names[i]), 1e-12, 1e12, unit);
   s.finish();
   return out;
 }
@@ -44,36 +49,38 @@ DesignConfig load_design_config(const config::Section& root) {
 
   {  // trim (method.md §3)
     const config::Section t = root.section("trim");
-    d.trim.h_ft = t.number("h_ft");
-    d.trim.V_ft_s = t.positive("V_ft_s");
-    d.trim.gamma_rad = t.number("gamma_deg") * model::kDegToRad;
+    d.trim.h_ft = t.in_range("h_ft", 0.0, 3e5, "ft");
+    d.trim.V_ft_s = t.in_range("V_ft_s", 100.0, 3e4, "ft/s");
+    d.trim.gamma_rad = t.in_range("gamma_deg", -45.0, 45.0, "deg") * model::kDegToRad;
     const config::Section g = t.section("initial_guess");
-    d.trim.alpha0_rad = g.number("alpha_deg") * model::kDegToRad;
-    d.trim.Phi0 = g.number("Phi");
-    d.trim.delta_e0_rad = g.number("delta_e_deg") * model::kDegToRad;
+    d.trim.alpha0_rad = g.in_range("alpha_deg", -45.0, 45.0, "deg") * model::kDegToRad;
+    d.trim.Phi0 = g.in_range("Phi", 0.0, 10.0, "(fuel-to-air ratio)");
+    d.trim.delta_e0_rad = g.in_range("delta_e_deg", -90.0, 90.0, "deg") * model::kDegToRad;
     g.finish();
     const config::Section b = t.section("bounds");
-    read_bounds(b, "alpha_deg", model::kDegToRad, d.trim.alpha_min_rad, d.trim.alpha_max_rad);
-    read_bounds(b, "Phi", 1.0, d.trim.Phi_min, d.trim.Phi_max);
-    read_bounds(b, "delta_e_deg", model::kDegToRad, d.trim.delta_e_min_rad, d.trim.delta_e_max_rad);
+    read_bounds(b, "alpha_deg", -45.0, 45.0, "deg", model::kDegToRad, d.trim.alpha_min_rad,
+                d.trim.alpha_max_rad);
+    read_bounds(b, "Phi", 0.0, 10.0, "(fuel-to-air ratio)", 1.0, d.trim.Phi_min, d.trim.Phi_max);
+    read_bounds(b, "delta_e_deg", -90.0, 90.0, "deg", model::kDegToRad, d.trim.delta_e_min_rad,
+                d.trim.delta_e_max_rad);
     b.finish();
-    d.trim.residual_tolerance = t.positive("residual_tolerance");
+    d.trim.residual_tolerance = t.in_range("residual_tolerance", 1e-15, 1e-2, "1/s");
     t.finish();
   }
   {  // scaling: x_bar = x ./ Dx, u_bar = u ./ Du
     const config::Section s = root.section("scaling");
-    d.state_scale =
-        read_named_positive<model::kNumStates, model::State>(s, "state", model::kStateNames);
-    d.input_scale =
-        read_named_positive<model::kNumInputs, model::Input>(s, "input", model::kInputNames);
+    d.state_scale = read_named_positive<model::kNumStates, model::State>(
+        s, "state", model::kStateNames, "(in the state's unit)");
+    d.input_scale = read_named_positive<model::kNumInputs, model::Input>(
+        s, "input", model::kInputNames, "(in the input's unit)");
     s.finish();
   }
   {  // LQR weights in scaled coordinates (method.md §4)
     const config::Section s = root.section("lqr");
-    d.lqr_state_weight = read_named_positive<model::kNumStates, model::State>(s, "state_weights",
-                                                                              model::kStateNames);
-    d.lqr_input_weight = read_named_positive<model::kNumInputs, model::Input>(s, "input_weights",
-                                                                              model::kInputNames);
+    d.lqr_state_weight = read_named_positive<model::kNumStates, model::State>(
+        s, "state_weights", model::kStateNames, "(weight)");
+    d.lqr_input_weight = read_named_positive<model::kNumInputs, model::Input>(
+        s, "input_weights", model::kInputNames, "(weight)");
     s.finish();
   }
   {  // Theorem 1 (method.md §5)
@@ -88,22 +95,22 @@ DesignConfig load_design_config(const config::Section& root) {
       r.finish();
     } else {
       d.lmi.r_is_fraction = false;
-      d.lmi.r_value = s.positive("r");
+      d.lmi.r_value = s.in_range("r", 1e-12, 1e6, "(robustness bound)");
     }
     const config::Section b = s.section("bisection");
-    d.lmi.bisection_initial_r = b.positive("initial_r");
+    d.lmi.bisection_initial_r = b.in_range("initial_r", 1e-9, 1e9, "(robustness bound)");
     d.lmi.bisection_relative_tolerance = b.positive("relative_tolerance");
     if (!(d.lmi.bisection_relative_tolerance < 0.1))
       b.fail("relative_tolerance", std::to_string(d.lmi.bisection_relative_tolerance),
              "a positive number below 0.1");
     b.finish();
-    d.lmi.feasibility_tolerance = s.positive("feasibility_tolerance");
+    d.lmi.feasibility_tolerance = s.in_range("feasibility_tolerance", 1e-15, 1e-2, "");
     s.finish();
   }
   {  // adaptive law (Eq. 25, Remark 3)
     const config::Section s = root.section("adaptive");
-    d.q = s.non_negative("q");
-    d.delta = s.positive("delta");
+    d.q = s.in_range("q", 0.0, 1e6, "(adaptive gain)");
+    d.delta = s.in_range("delta", 1e-9, 1e6, "(boundary layer)");
     s.finish();
   }
   root.finish();

@@ -8,3 +8,19 @@ target_compile_definitions(test_programs PRIVATE
   FAHV_PLANT_NODE="$<TARGET_FILE:plant_node>"
   FAHV_BAG="$<TARGET_FILE:fahv_bag>"
   FAHV_SYNTHESIS_TOOL="$<TARGET_FILE:synthesis_tool>")
+
+# Every bad input of one table against the real programs (issue: none crashes,
+# none is accepted, each gives its exact error).
+fahv_add_gtest(test_bad_inputs SOURCES bad_inputs_test.cpp
+  DEPS fahv::app fahv::recording fahv_test_support LABEL integration TIMEOUT 300)
+add_dependencies(test_bad_inputs fahv_config_tool fahv_inprocess plant_node fahv_bag synthesis_tool
+  recorder_node fahv_campaign fahv_model_report)
+target_compile_definitions(test_bad_inputs PRIVATE
+  FAHV_CONFIG_TOOL="$<TARGET_FILE:fahv_config_tool>"
+  FAHV_INPROCESS="$<TARGET_FILE:fahv_inprocess>"
+  FAHV_PLANT_NODE="$<TARGET_FILE:plant_node>"
+  FAHV_BAG="$<TARGET_FILE:fahv_bag>"
+  FAHV_SYNTHESIS_TOOL="$<TARGET_FILE:synthesis_tool>"
+  FAHV_RECORDER_NODE="$<TARGET_FILE:recorder_node>"
+  FAHV_CAMPAIGN="$<TARGET_FILE:fahv_campaign>"
+  FAHV_MODEL_REPORT="$<TARGET_FILE:fahv_model_report>")

@@ -86,12 +86,14 @@ TEST(VehicleParams, NonFiniteValueIsNamed) {
 TEST(VehicleParams, NonNumberIsNamed) {
   const auto msg =
       load_error([](YAML::Node& r) { r["aerodynamics"]["CD_0"] = "abc"; }, "nonnumber");
-  expect_contains(msg, "key 'aerodynamics.CD_0' = 'abc': expected a finite number");
+  expect_contains(
+      msg, "key 'aerodynamics.CD_0' = 'abc': expected a number in [-1000, 1000] (per rad^n)");
 }
 
 struct PositiveCase {
   const char* section;
   const char* key;
+  const char* range;  // "min, max] unit" of the message
 };
 
 class VehicleParamsPositive : public ::testing::TestWithParam<PositiveCase> {};
@@ -102,16 +104,19 @@ TEST_P(VehicleParamsPositive, NonPositiveValueIsNamed) {
     const auto msg = load_error([&](YAML::Node& r) { r[c.section][c.key] = value; },
                                 std::string("pos_") + c.key);
     expect_contains(msg, std::string("key '") + c.section + "." + c.key + "' = '" + value +
-                             "': expected a positive finite number");
+                             "': expected a number in [" + c.range);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     EachPositiveParameter, VehicleParamsPositive,
-    ::testing::Values(PositiveCase{"mass_properties", "m"}, PositiveCase{"mass_properties", "Iyy"},
-                      PositiveCase{"geometry", "S"}, PositiveCase{"geometry", "cbar"},
-                      PositiveCase{"environment", "hs"}, PositiveCase{"elastic", "omega1"},
-                      PositiveCase{"elastic", "omega2"}),
+    ::testing::Values(PositiveCase{"mass_properties", "m", "1, 1e+06] slug/ft"},
+                      PositiveCase{"mass_properties", "Iyy", "1, 1e+10] slug*ft^2/ft"},
+                      PositiveCase{"geometry", "S", "0.01, 10000] ft^2/ft"},
+                      PositiveCase{"geometry", "cbar", "0.01, 10000] ft"},
+                      PositiveCase{"environment", "hs", "100, 1e+06] ft"},
+                      PositiveCase{"elastic", "omega1", "0.01, 10000] rad/s"},
+                      PositiveCase{"elastic", "omega2", "0.01, 10000] rad/s"}),
     [](const auto& info) { return std::string(info.param.key); });
 
 TEST(VehicleParams, NegativeDampingRatioIsNamed) {

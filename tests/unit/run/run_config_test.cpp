@@ -77,7 +77,7 @@ TEST(RunConfig, ClockPeriodMustBeAWholeNumberOfControlPeriods) {
 
 TEST(RunConfig, ErrorsNameFileKeyAndValue) {
   EXPECT_NE(error_with("control_period_s: 0.001", "control_period_s: 0")
-                .find("key 'loop.control_period_s' = '0': expected a positive finite number"),
+                .find("key 'loop.control_period_s' = '0': expected a number in [1e-05, 0.1] s"),
             std::string::npos);
   EXPECT_NE(
       error_with("name: asmc", "name: pid")

@@ -9,8 +9,8 @@ void AsmcController::configure(const gains::Gains& gains, const ControllerSettin
   delta_ = gains.delta;
   // controller.asmc may override the synthesized q and delta (for studies).
   if (settings.own) {
-    q_ = settings.own->non_negative_or("q", q_);
-    delta_ = settings.own->positive_or("delta", delta_);
+    q_ = settings.own->in_range_or("q", q_, 0.0, 1e6, "(adaptive gain)");
+    delta_ = settings.own->in_range_or("delta", delta_, 1e-9, 1e6, "(boundary layer)");
     settings.own->finish();
   }
   reset();
