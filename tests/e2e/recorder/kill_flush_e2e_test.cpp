@@ -101,6 +101,10 @@ class Flight {
     }
     return false;
   }
+  // Ends every process (the flight goes on without its recorder).
+  void stop_all() {
+    for (auto& p : procs_) p->kill_and_reap();
+  }
   // Waits until every process but `killed` has ended.
   bool wait_others(const std::string& killed, std::chrono::milliseconds timeout) {
     for (auto& p : procs_) {
@@ -215,7 +219,9 @@ TEST_P(KillNode, RecordingHoldsEveryStepFlownUpToTheFault) {
   EXPECT_TRUE(exact || one_more) << is_steps_0_to(recorded_controls, controls).message()
                                  << "\ncontrols\n"
                                  << run.logs();
-  if (controls_sent) EXPECT_EQ(*controls_sent, controls) << run.logs();
+  if (controls_sent) {
+    EXPECT_EQ(*controls_sent, controls) << run.logs();
+  }
   std::printf("kill -9 %s: %llu states and %llu controls flown, %zu and %zu recorded\n",
               v.node.c_str(), static_cast<unsigned long long>(states),
               static_cast<unsigned long long>(controls),
@@ -243,6 +249,7 @@ TEST(KillRecorder, CutRecordingOpensAndRecoversToAnIndexedFile) {
   std::this_thread::sleep_for(700ms);  // past a flush period
   run.proc("recorder_node").signal(SIGKILL);
   ASSERT_TRUE(run.proc("recorder_node").wait_for(2s).has_value());
+  run.stop_all();
 
   // fahv_bag reads it (recovery scan) ...
   const CommandResult info =
