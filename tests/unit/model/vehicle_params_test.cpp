@@ -124,7 +124,7 @@ TEST(VehicleParams, NegativeDampingRatioIsNamed) {
     const auto msg =
         load_error([&](YAML::Node& r) { r["elastic"][key] = -0.01; }, std::string("zeta_") + key);
     expect_contains(msg, std::string("key 'elastic.") + key + "' = '-0.01'");
-    expect_contains(msg, "non-negative");
+    expect_contains(msg, "expected a number in [0, 10] (damping ratio)");
   }
 }
 
