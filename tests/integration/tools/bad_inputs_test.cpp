@@ -583,7 +583,7 @@ std::vector<Case> table() {
       sim_range("plant.cvode.max_step_s", "max_step_s: 0.0", "1e9", "[0, 1] s (0 = no limit)"),
       {"sim.yaml plant.erk.substeps: 1e6",
        "inprocess",
-       {{"sim", "substeps: 2 ", "substeps: 1000000 "}},
+       {{"sim", "substeps: 1 ", "substeps: 1000000 "}},
        inproc({}),
        kUsage,
        cfg_err + "{dir}/sim.yaml: key 'plant.erk.substeps' = '1000000': expected an integer in "
