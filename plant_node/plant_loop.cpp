@@ -9,6 +9,7 @@
 #include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/lockstep/reference_window.hpp"
+#include "fahv/lockstep/rescue_feed.hpp"
 #include "fahv/run/plant_process.hpp"
 #include "fahv/run/trace.hpp"
 #include "fahv/transport/endpoint.hpp"
@@ -33,6 +34,9 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
   transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant,
                                                              transport::Lane::lockstep);
   ObserverFeeds<fahv_msgs::msg::PlantStateBatch> state_observers(participant);
+  // The controls applied, for the recording should the controller die with
+  // some of them unsent to the recorder.
+  RescueFeed<fahv_msgs::msg::ControlBatch> control_rescue(participant);
   transport::Writer<rosgraph_msgs::msg::Clock> clock_writer(participant);
   transport::Reader<fahv_msgs::msg::Control> control_reader(participant, transport::Lane::lockstep);
   // r_k for the summary and the trace, from the reference node's batch feed.
@@ -48,6 +52,7 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
                   cfg.loop.peer_timeout_s);
   guard.wait_matched({{&state_writer, {std::string(tn::controller)}},
                       {&state_observers.batch_endpoint(), c.extra_subscribers},
+                      {&control_rescue.endpoint(), c.extra_subscribers},
                       {&clock_writer, with_extras({std::string(tn::reference)})},
                       {&control_reader, {std::string(tn::controller)}},
                       {&references.endpoint(), {std::string(tn::reference)}}},
@@ -75,8 +80,11 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
   // A flight that stops early (a lost, silent or frozen peer, an intruder, a
   // signal) still gets its summary, status "failed" with the reason, written
   // before the DDS teardown.
+  std::uint64_t states = 0;    // states computed and published
+  std::uint64_t controls = 0;  // controls applied
   try {
     publish(plant.current());
+    ++states;
     for (;;) {
       const run::StateSample x = plant.current();
       watchdog.beat(x.step, "published the state of step");
@@ -86,9 +94,10 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
         if (trace) trace->write(x, r, nullptr);
         break;
       }
-      const auto u = from_message(guard.take(
+      const auto u_message = guard.take(
           control_reader, [&x] { return "control for step " + std::to_string(x.step); },
-          tn::controller));
+          tn::controller);
+      const auto u = from_message(u_message);
       if (u.step != x.step) {
         throw LockstepError("plant_node: expected control for step " + std::to_string(x.step) +
                                 ", received step " + std::to_string(u.step) +
@@ -96,7 +105,10 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
                             app::kExitPeerLost);
       }
       // x_k+1 first: the bookkeeping of step k below overlaps the controller's work.
+      control_rescue.keep(u_message);
+      ++controls;
       publish(plant.advance(u));
+      ++states;
       const run::ReferenceSample r = references.take(guard, x.step);
       acc.add(x, r);
       acc.add(u);
@@ -118,6 +130,15 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
         acc.finish(run::RunMode::kDistributed, run::RunStatus::kFailed, e.what(), wall);
     trace.reset();
     if (options.on_summary) options.on_summary(failed);
+    if (e.exit_code() == app::kExitPeerLost) {
+      // Nothing flown is lost: what this node holds goes to the recorder.
+      std::fprintf(stderr,
+                   "plant_node: lost peer; flushing to the recorder what this node holds: "
+                   "states computed %s, controls applied %s\n",
+                   steps_text(states).c_str(), steps_text(controls).c_str());
+      state_observers.finish(kLostPeerFlushTimeout);
+      control_rescue.send(kLostPeerFlushTimeout);
+    }
     throw;
   }
   guard.disarm();
