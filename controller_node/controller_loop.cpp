@@ -7,6 +7,7 @@
 #include "fahv/lockstep/reference_window.hpp"
 #include "fahv/run/controller_process.hpp"
 #include "fahv/transport/endpoint.hpp"
+#include "fahv/transport/ros_graph.hpp"
 
 namespace fahv::controller_node {
 
@@ -22,14 +23,16 @@ void run_controller_node(const NodeCommon& c) {
   // u_k to the plant on the lockstep lane; observers (ROS 2 tools) and the
   // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::Control> writer(participant, transport::Lane::lockstep);
-  ObserverFeeds<fahv_msgs::msg::ControlBatch> observers(participant);
+  ObserverFeeds<fahv_msgs::msg::ControlBatch> observers(participant, cfg.loop.control_period_s);
   transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant,
                                                              transport::Lane::lockstep);
   ReferenceWindow references(participant);  // r_k from the reference node's batch feed
+  transport::RosGraphAnnouncer graph(participant, std::string(tn::controller));  // ros2 node list
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::reference)},
                   cfg.loop.peer_timeout_s);
   guard.wait_matched({{&writer, {std::string(tn::plant)}},
                       {&observers.batch_endpoint(), c.extra_subscribers},
+                      {&observers.monitor_endpoint(), c.observers},
                       {&state_reader, {std::string(tn::plant)}},
                       {&references.endpoint(), {std::string(tn::reference)}}},
                      cfg.loop.startup_timeout_s);
@@ -50,7 +53,7 @@ void run_controller_node(const NodeCommon& c) {
     }
     const auto message = to_message(u);
     writer.publish(message);
-    observers.add(message);
+    observers.add(message, x.step + 1 == cfg.loop.num_steps());
     ++expected;
   }
   guard.disarm();

@@ -11,6 +11,7 @@
 #include "fahv/run/plant_process.hpp"
 #include "fahv/run/trace.hpp"
 #include "fahv/transport/endpoint.hpp"
+#include "fahv/transport/ros_graph.hpp"
 
 namespace fahv::plant_node {
 
@@ -30,11 +31,14 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
   // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::PlantState> state_writer(participant,
                                                              transport::Lane::lockstep);
-  ObserverFeeds<fahv_msgs::msg::PlantStateBatch> state_observers(participant);
+  ObserverFeeds<fahv_msgs::msg::PlantStateBatch> state_observers(participant,
+                                                                 cfg.loop.control_period_s);
   transport::Writer<rosgraph_msgs::msg::Clock> clock_writer(participant);
   transport::Reader<fahv_msgs::msg::Control> control_reader(participant, transport::Lane::lockstep);
   // r_k for the summary and the trace, from the reference node's batch feed.
   ReferenceWindow references(participant);
+  // ros2 node list shows plant_node with these readers and writers.
+  transport::RosGraphAnnouncer graph(participant, std::string(tn::plant));
 
   // x_k goes to the controller; the reference node only needs /clock (it runs
   // ahead of the plant, paced by the ticks).
@@ -46,6 +50,7 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
                   cfg.loop.peer_timeout_s);
   guard.wait_matched({{&state_writer, {std::string(tn::controller)}},
                       {&state_observers.batch_endpoint(), c.extra_subscribers},
+                      {&state_observers.monitor_endpoint(), c.observers},
                       {&clock_writer, with_extras({std::string(tn::reference)})},
                       {&control_reader, {std::string(tn::controller)}},
                       {&references.endpoint(), {std::string(tn::reference)}}},
@@ -63,7 +68,7 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
   auto publish = [&](const run::StateSample& x) {
     const auto message = to_message(x);
     state_writer.publish(message);
-    state_observers.add(message);
+    state_observers.add(message, x.status != run::PlantStatus::kRunning);
     if (x.step % clock_every == 0 || x.status != run::PlantStatus::kRunning) {
       clock_writer.publish(clock_message(x.t));
     }

@@ -6,6 +6,13 @@
 //
 //   recorder_node [--domain N] --out FILE.mcap [--topic DDS_OR_ROS_NAME[=TYPE]]...
 //                 [--compression zstd|lz4|none] [--grace S] [--flush-period S] [--overwrite]
+//                 [--bag-metadata]
+//
+// Time: MCAP log time = the run's epoch (wall clock at the first stamped
+// sample minus its stamp; Metadata record "fahvsim") + simulated time; the
+// message stamps stay simulated time. At the end the "rosbag2" Metadata record
+// (ROS 2 Jazzy layout) goes into the file, and with --bag-metadata metadata.yaml
+// beside it.
 //
 // Threads: Fast DDS listener threads only push samples to a queue; the main
 // thread owns the McapWriter (writes, flushes a chunk every --flush-period of
@@ -85,7 +92,11 @@ int main(int argc, char** argv) {
   cli.add_option("--flush-period", options.flush_period_s,
                  "write the open chunk at least this often (wall seconds)")
       ->check(app::finite_range(0.001, 3600.0, "s"));
-  cli.add_flag("--overwrite", options.mcap.overwrite, "replace an existing output file");
+  cli.add_flag("--overwrite", options.mcap.overwrite,
+               "replace an existing output file (and metadata.yaml with --bag-metadata)");
+  cli.add_flag("--bag-metadata", options.bag_metadata,
+               "also write metadata.yaml beside the file, making its folder a rosbag2 (ROS 2 "
+               "Jazzy) bag folder for ros2 bag info/play");
   if (auto code = app::parse_command_line(cli, argc, argv)) return *code;
 
   return app::run_guarded("recorder_node", [&] {

@@ -7,9 +7,11 @@
 #include <thread>
 #include <utility>
 
+#include "bag_files.hpp"
 #include "fahv/app/exit_codes.hpp"
 #include "fahv/recording/cdr_fields.hpp"
 #include "fahv/recording/msg_schema.hpp"
+#include "fahv/recording/type_hash.hpp"
 #include "fahv/transport/batch_codec.hpp"
 #include "fahv/transport/qos.hpp"
 #include "fahv/transport/signals.hpp"
@@ -30,6 +32,16 @@ Duration seconds(double s) {
   return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(s));
 }
 
+// RIHS01 hash of a type from the .msg files, or "" (what rosbag2 records when
+// it has none) for a type without one.
+std::string type_hash_of(const std::string& ros_type) {
+  try {
+    return rec::rihs01_hash_from_idl(rec::default_idl_dir(), ros_type);
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
 }  // namespace
 
 Recorder::Recorder(const RecorderOptions& options)
@@ -41,6 +53,8 @@ Recorder::Recorder(const RecorderOptions& options)
       plant_status_offset_(rec::plant_state_status_offset(rec::default_idl_dir())),
       grace_(seconds<Clock::duration>(options.grace_s)),
       flush_period_(seconds<Clock::duration>(options.flush_period_s)) {
+  bag_metadata_ = options.bag_metadata;
+  if (bag_metadata_) check_metadata_yaml_free(writer_.path(), options.mcap.overwrite);
   participant_.set_peer_callback([this](const tr::PeerEvent& e) {
     if (e.kind == tr::PeerEvent::Kind::dropped && is_lockstep_node(e.name)) {
       std::lock_guard lock(peer_mutex_);
@@ -55,9 +69,11 @@ Recorder::Recorder(const RecorderOptions& options)
     add_stream(std::string(t.dds_name), std::string(t.dds_type), t.qos, true,
                std::string(t.ros_type), tr::topic::batch_feed_of(t));
   }
+  graph_ = std::make_unique<tr::RosGraphAnnouncer>(participant_, std::string(tr::node::recorder));
 }
 
 Recorder::~Recorder() {
+  graph_.reset();
   participant_.set_peer_callback(nullptr);
 }
 
@@ -111,7 +127,10 @@ int Recorder::run() {
   for (auto& s : streams_) s.reader.reset();
   queue_.take_all(batch);
   for (Item& item : batch) write(item);
+  const std::uint64_t epoch = epoch_ns_.value_or(0);
+  add_rosbag2_record(writer_, epoch);
   writer_.close();
+  if (bag_metadata_) write_metadata_yaml(writer_, epoch);
   std::string counts;
   for (const auto& s : streams_) {
     counts += (counts.empty() ? "" : ", ") + s.ros_topic + " " + std::to_string(s.count);
@@ -180,9 +199,9 @@ void Recorder::add_stream(const std::string& dds, const std::string& type, tr::Q
   s.fahvsim = fahvsim;
   s.plant_state = dds == tr::topic::plant_state.dds_name;
   s.clock = dds == tr::topic::clock.dds_name;
-  s.channel =
-      writer_.add_channel(schema_for(ros_type), s.ros_topic, "cdr",
-                          {{"offered_qos_profiles", tr::offered_qos_profiles_yaml(profile)}});
+  s.channel = writer_.add_channel(schema_for(ros_type), s.ros_topic, "cdr",
+                                  {{"offered_qos_profiles", tr::offered_qos_profiles_yaml(profile)},
+                                   {"topic_type_hash", type_hash_of(ros_type)}});
   const std::size_t index = streams_.size();
   streams_.push_back(std::move(s));
   SampleQueue* q = &queue_;
@@ -205,6 +224,7 @@ void Recorder::resolve_pending() {
                  w->reliable ? tr::QosProfile::lockstep : tr::QosProfile::best_effort, false,
                  tr::ros_type_from_dds(w->type_name));
       it = pending_.erase(it);
+      if (graph_) graph_->announce();
     } else {
       ++it;
     }
@@ -222,9 +242,15 @@ void Recorder::write(Item& item) {
 }
 
 void Recorder::write_one(Stream& s, const std::vector<std::byte>& d, std::int64_t reception_ns) {
-  // Log time: the sample's own stamp, else the last /clock, else reception time.
+  // Log time: the run's epoch plus the sample's own stamp, else plus the last
+  // /clock, else the reception time (system clock).
   std::optional<std::uint64_t> t;
   if (s.fahvsim) t = rec::leading_stamp_ns(d);
+  if (t && !epoch_ns_) {
+    epoch_ns_ = wall_clock_ns() - std::min(*t, wall_clock_ns());
+    add_time_base_record(writer_, *epoch_ns_);
+  }
+  if (t) *t += *epoch_ns_;
   if (t && s.clock) last_clock_ns_ = *t;
   if (!t && last_clock_ns_) t = last_clock_ns_;
   const std::uint64_t time =

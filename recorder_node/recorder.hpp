@@ -16,6 +16,7 @@
 #include "fahv/recording/mcap_writer.hpp"
 #include "fahv/transport/participant.hpp"
 #include "fahv/transport/raw_reader.hpp"
+#include "fahv/transport/ros_graph.hpp"
 #include "fahv/transport/topics.hpp"
 #include "sample_queue.hpp"
 
@@ -27,6 +28,7 @@ struct RecorderOptions {
   recording::McapWriterOptions mcap;
   double grace_s = 1.0;
   double flush_period_s = 0.5;
+  bool bag_metadata = false;  // write metadata.yaml beside the file (a rosbag2 bag folder)
 };
 
 class Recorder {
@@ -90,6 +92,11 @@ class Recorder {
   std::map<std::string, std::uint16_t> schemas_;
   std::size_t plant_status_offset_;  // PlantState.status in the CDR body, from the .msg
   std::optional<std::uint64_t> last_clock_ns_;
+  // MCAP log time = epoch_ns_ + simulated time: the wall clock at the first
+  // stamped sample minus its stamp (bag_files.hpp).
+  std::optional<std::uint64_t> epoch_ns_;
+  bool bag_metadata_ = false;
+  std::unique_ptr<transport::RosGraphAnnouncer> graph_;  // ros2 node list shows recorder_node
   bool final_seen_ = false;
   Clock::duration grace_;
   Clock::duration flush_period_;

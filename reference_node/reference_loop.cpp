@@ -9,6 +9,7 @@
 #include "fahv/lockstep/observation_writer.hpp"
 #include "fahv/lockstep/peer_guard.hpp"
 #include "fahv/transport/endpoint.hpp"
+#include "fahv/transport/ros_graph.hpp"
 
 namespace fahv::reference_node {
 
@@ -28,16 +29,18 @@ void run_reference_node(const NodeCommon& c) {
   // The batch feed carries the window to the plant, the controller and the
   // recorder (one message per burst of up to 64 steps); ROS 2 tools get the
   // per-step copy on /fahv/reference.
-  ObserverFeeds<fahv_msgs::msg::ReferenceBatch> feeds(participant);
+  ObserverFeeds<fahv_msgs::msg::ReferenceBatch> feeds(participant, cfg.loop.control_period_s);
   transport::Reader<rosgraph_msgs::msg::Clock> clock_reader(participant);
+  transport::RosGraphAnnouncer graph(participant, std::string(tn::reference));  // ros2 node list
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::controller)},
                   cfg.loop.peer_timeout_s);
   std::vector<std::string> window_readers{std::string(tn::plant), std::string(tn::controller)};
   window_readers.insert(window_readers.end(), c.extra_subscribers.begin(),
                         c.extra_subscribers.end());
-  guard.wait_matched(
-      {{&feeds.batch_endpoint(), window_readers}, {&clock_reader, {std::string(tn::plant)}}},
-      cfg.loop.startup_timeout_s);
+  guard.wait_matched({{&feeds.batch_endpoint(), window_readers},
+                      {&feeds.monitor_endpoint(), c.observers},
+                      {&clock_reader, {std::string(tn::plant)}}},
+                     cfg.loop.startup_timeout_s);
 
   // The reference is open loop (it depends on t only), so it can run ahead of
   // the plant: r_0 .. r_W now, then on each /clock tick t_k up to r_{k+W}
@@ -48,7 +51,7 @@ void run_reference_node(const NodeCommon& c) {
   auto publish_up_to = [&](std::uint64_t step) {
     for (step = std::min(step, last_step); published < step; ++published) {
       generator.advance();
-      feeds.add(to_message(generator.sample()));
+      feeds.add(to_message(generator.sample()), published + 1 == last_step);
     }
     feeds.flush();  // the window goes out now, not when a batch is full
   };

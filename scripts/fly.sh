@@ -5,6 +5,11 @@
 #
 #   scripts/fly.sh case1|case2 [--controller asmc|baseline] [--config FILE]
 #                  [--domain N] [--out DIR] [--horizon S] [--no-record] [--no-plots] [--trace]
+#                  [--wait-for NAME...]
+#
+# --wait-for NAME...: the nodes hold step 0 until each named DDS participant
+# (an observer) has matched their monitor topics (/fahv/monitor/plant/state,
+# /fahv/monitor/reference, /fahv/monitor/control), so it misses nothing.
 #
 # Synthesis runs first when the gains are missing or stale (their recorded input
 # hashes differ from the vehicle and design files). A process that fails makes
@@ -18,10 +23,10 @@ build="${FAHV_BUILD_DIR:-$repo/build}"
 FAHV_EXIT_USAGE=2  # until the table is read below (fahv_config may not be built yet)
 say() { printf 'fly: %s\n' "$*"; }
 die() { printf 'fly: error: %s\n' "$*" >&2; exit "$FAHV_EXIT_USAGE"; }
-usage() { sed -n '6,7p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '6,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 case_name="" controller="" config="$repo/config/sim.yaml" domain="${ROS_DOMAIN_ID:-0}"
-out="" horizon="" record=1 plots=1 trace=0
+out="" horizon="" record=1 plots=1 trace=0 wait_for=()
 while (($#)); do
   case "$1" in
     case1|case2) case_name="$1" ;;
@@ -33,6 +38,11 @@ while (($#)); do
     --no-record) record=0 ;;
     --no-plots) plots=0 ;;
     --trace) trace=1 ;;  # full-precision per-step CSV from the plant (~260 MB for 300 s)
+    --wait-for)
+      [[ -n "${2:-}" && "${2:0:1}" != "-" ]] || die "--wait-for needs at least one participant name"
+      while [[ -n "${2:-}" && "${2:0:1}" != "-" && "$2" != case1 && "$2" != case2 ]]; do
+        wait_for+=("$2"); shift
+      done ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument '$1'" ;;
   esac
@@ -109,6 +119,7 @@ common=(--config "$run_config" --gains "$out/gains.yaml" --domain "$domain" --ca
         --controller "$controller")
 [[ -n "$horizon" ]] && common+=(--horizon "$horizon")
 ((record)) && common+=(--with-recorder)
+((${#wait_for[@]})) && common+=(--wait-for "${wait_for[@]}")
 
 start() {  # start NAME CMD...: in the background, output to logs/NAME.log
   local name="$1"; shift
@@ -120,7 +131,7 @@ say "run folder $out"
 say "flying $case_name with $controller on DDS domain $domain"
 t0=$(date +%s.%N)
 if ((record)); then
-  start recorder_node "$recorder" --domain "$domain" --out "$out/recording.mcap"
+  start recorder_node "$recorder" --domain "$domain" --out "$out/recording.mcap" --bag-metadata
 fi
 start reference_node "$build/reference_node/reference_node" "${common[@]}"
 start controller_node "$build/controller_node/controller_node" "${common[@]}"

@@ -22,6 +22,7 @@ packages=(
   libzstd-dev liblz4-dev
   gnuplot-nox zstd nodejs npm
   libopenmpi-dev openmpi-bin
+  cyclonedds-dev cyclonedds-tools
 )
 
 log() { printf 'setup: %s\n' "$*"; }

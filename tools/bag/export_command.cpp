@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "fahv/recording/cdr_decoder.hpp"
 #include "fahv/recording/mcap_reader.hpp"
+#include "fahv/recording/rosbag2_metadata.hpp"
 
 namespace fahv::bag {
 namespace {
@@ -61,6 +62,9 @@ int run_export(const std::filesystem::path& file, const std::filesystem::path& d
   if (s.source == SummarySource::recovery)
     out << "note: '" << file.string() << "' has no valid summary (" << s.recovery_reason
         << "); exporting what the recovery scan found.\n";
+  // log_time [s] is the simulated time: the log time minus the run's time base
+  // (recordings without one have log time = simulated time).
+  const std::uint64_t base = time_base_ns(s).value_or(0);
   const std::set<std::string> wanted(topics.begin(), topics.end());
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -117,7 +121,7 @@ int run_export(const std::filesystem::path& file, const std::filesystem::path& d
                                " (sequence " + std::to_string(m.sequence) + ") of topic " +
                                t.topic + " in '" + file.string() + "': " + e.what());
     }
-    line = log_seconds(m.log_time);
+    line = log_seconds(m.log_time >= base ? m.log_time - base : 0);
     for (const auto& v : values) {
       line += ',';
       line += std::holds_alternative<std::string>(v) ? csv_field(std::get<std::string>(v))

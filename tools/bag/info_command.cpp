@@ -1,10 +1,13 @@
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
 
 #include "commands.hpp"
 #include "fahv/recording/mcap_reader.hpp"
+#include "fahv/recording/rosbag2_metadata.hpp"
 
 namespace fahv::bag {
 namespace {
@@ -28,6 +31,18 @@ std::string human_size(std::uint64_t bytes) {
   }
   s << std::fixed << std::setprecision(u == 0 ? 0 : 1) << v << ' ' << units[u];
   return s.str();
+}
+
+// "2026-12-16T04:05:06.123456789Z"
+std::string utc(std::uint64_t ns) {
+  const std::time_t t = static_cast<std::time_t>(ns / 1000000000ULL);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%09lluZ", tm.tm_year + 1900,
+                tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec,
+                static_cast<unsigned long long>(ns % 1000000000ULL));
+  return buf;
 }
 
 }  // namespace
@@ -66,6 +81,19 @@ int run_info(const std::filesystem::path& file, bool force_recovery, std::ostrea
       << " ns)\n";
   out << w << "End:" << seconds(st.message_end_time) << " (log_time " << st.message_end_time
       << " ns)\n";
+  if (const auto base = time_base_ns(s)) {
+    out << w << "Time base:" << utc(*base) << " (log time = this + simulated time)\n";
+    if (st.message_count)
+      out << w << "Simulated time:"
+          << seconds(st.message_start_time - std::min(*base, st.message_start_time)) << " to "
+          << seconds(st.message_end_time - std::min(*base, st.message_end_time)) << '\n';
+  }
+  if (const Metadata* m = find_metadata(s, kRosbag2MetadataName)) {
+    const auto it = m->metadata.find("ROS_DISTRO");
+    out << w << "rosbag2 record:"
+        << "ROS_DISTRO " << (it == m->metadata.end() ? std::string("(none)") : it->second)
+        << (m->metadata.count("serialized_metadata") ? ", serialized_metadata" : "") << '\n';
+  }
   out << w << "Messages:" << st.message_count << '\n';
   std::string comp;
   for (const auto& [name, n] : s.chunk_compressions)

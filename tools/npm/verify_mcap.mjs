@@ -2,7 +2,7 @@
 // Independent MCAP check for fahvsim tests: reads FILE with @mcap/core and
 // decodes every message with @foxglove/rosmsg (ros2msg schemas) and
 // @foxglove/rosmsg2-serialization (CDR), then prints JSON:
-//   { file, mode, profile, library, messageCount, topics: { TOPIC: {
+//   { file, mode, metadata: [{ name, metadata: { KEY: VALUE } }], profile, library, messageCount, topics: { TOPIC: {
 //       schema, messageEncoding, count, first: [...], last: [...], messages?: [...] } } }
 // Each decoded message is { sequence, logTime, publishTime, data }. uint64/int64
 // values are JSON numbers when exactly representable, else decimal strings;
@@ -188,7 +188,9 @@ async function readIndexed(file) {
     for (const s of reader.schemasById.values()) schemas.set(s.id, s);
     for (const c of reader.channelsById.values()) addChannel(c);
     for await (const m of reader.readMessages()) onMessage(m);
-    return { mode: "indexed", profile: reader.header.profile, library: reader.header.library, complete: true,
+    const metadata = [];
+    for await (const m of reader.readMetadata()) metadata.push({ name: m.name, metadata: Object.fromEntries(m.metadata) });
+    return { mode: "indexed", metadata, profile: reader.header.profile, library: reader.header.library, complete: true,
       chunkCount: reader.chunkIndexes.length, statistics: plain(reader.statistics ?? null) };
   } finally {
     await fh.close();
@@ -201,6 +203,7 @@ async function readStream(file) {
   reader.append(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength));
   let header = {};
   let chunks = 0;
+  const metadata = [];
   for (let rec; (rec = reader.nextRecord()); ) {
     switch (rec.type) {
       case "Header": header = rec; break;
@@ -208,10 +211,11 @@ async function readStream(file) {
       case "Channel": if (!channels.has(rec.id)) addChannel(rec); break;
       case "Message": onMessage(rec); break;
       case "Chunk": ++chunks; break;
+      case "Metadata": metadata.push({ name: rec.name, metadata: Object.fromEntries(rec.metadata) }); break;
       default: break;
     }
   }
-  return { mode: "stream", profile: header.profile, library: header.library, complete: reader.done(), chunkCount: chunks };
+  return { mode: "stream", metadata, profile: header.profile, library: header.library, complete: reader.done(), chunkCount: chunks };
 }
 
 try {

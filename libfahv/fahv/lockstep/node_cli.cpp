@@ -14,6 +14,10 @@ void add_node_options(CLI::App& app, NodeArgs& args, const std::string& default_
   app::add_domain_option(app, args.domain_id);
   app.add_flag("--with-recorder", args.with_recorder,
                "wait for recorder_node to match every topic before step 0");
+  app.add_option("--wait-for", args.wait_for,
+                 "DDS participant names of observers that must match this node's monitor topic "
+                 "(/fahv/monitor/...) before step 0, so they miss nothing")
+      ->expected(1, -1);
 }
 
 NodeCommon load_node_common(const NodeArgs& args) {
@@ -21,6 +25,7 @@ NodeCommon load_node_common(const NodeArgs& args) {
   static_cast<run::FlightInputs&>(c) = run::load_flight_inputs(args.flight);
   c.domain_id = args.domain_id;
   if (args.with_recorder) c.extra_subscribers.emplace_back(transport::node::recorder);
+  c.observers = args.wait_for;
   return c;
 }
 

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "fahv/lockstep/node_common.hpp"
 
@@ -14,9 +15,10 @@ struct NodeArgs {
   run::FlightArgs flight;
   int domain_id = 0;
   bool with_recorder = false;
+  std::vector<std::string> wait_for;  // observer participant names (--wait-for)
 };
 
-/// The flight options (run/flight_inputs.hpp), --domain and --with-recorder.
+/// The flight options (run/flight_inputs.hpp), --domain, --with-recorder and --wait-for.
 void add_node_options(CLI::App& app, NodeArgs& args, const std::string& default_config);
 /// Loads everything; throws config::ConfigError naming the file and key.
 NodeCommon load_node_common(const NodeArgs& args);

@@ -27,6 +27,8 @@ struct NodeCommon : run::FlightInputs {
   int domain_id = 0;
   /// Extra subscribers every writer must match before step 0 (e.g. recorder_node).
   std::vector<std::string> extra_subscribers;
+  /// Observers (participant names) that must match the monitor topic before step 0.
+  std::vector<std::string> observers;
 };
 
 }  // namespace fahv::lockstep

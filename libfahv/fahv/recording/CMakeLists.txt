@@ -1,6 +1,8 @@
 # recording: MCAP (ros2 profile) writer and reader, the ros2msg schema builder and
 # parser, the CDR decoder that fahv_bag uses to export CSV and the single-field
-# readers the recorder uses (stamp, PlantState.status). No Fast DDS here.
+# readers the recorder uses (stamp, PlantState.status), RIHS01 type hashes and the
+# rosbag2 bag metadata (Jazzy). No Fast DDS here.
+find_package(OpenSSL REQUIRED)
 fahv_add_module(recording
   SOURCES
     crc32.cpp
@@ -11,7 +13,10 @@ fahv_add_module(recording
     msg_definition.cpp
     cdr_decoder.cpp
     cdr_fields.cpp
-  DEPS PkgConfig::ZSTD PkgConfig::LZ4)
+    type_hash.cpp
+    rosbag2_metadata.cpp
+  DEPS PkgConfig::ZSTD PkgConfig::LZ4
+  PRIVATE_DEPS OpenSSL::Crypto ${FAHV_YAML_TARGET})
 # The repository's idl/ folder (three levels up from this module).
 get_filename_component(fahv_idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../../idl ABSOLUTE)
 target_compile_definitions(fahv_recording PRIVATE FAHV_IDL_DIR="${fahv_idl_dir}")

@@ -43,6 +43,17 @@ Channel parse_channel(ByteReader r) {
   return c;
 }
 
+Metadata parse_metadata(ByteReader r) {
+  Metadata x;
+  x.name = r.str("metadata.name");
+  ByteReader m(r.take(r.get<std::uint32_t>("metadata.metadata"), "metadata.metadata"));
+  while (m.remaining() > 0) {
+    std::string k = m.str("metadata key");
+    x.metadata[k] = m.str("metadata value");
+  }
+  return x;
+}
+
 MessageView parse_message(ByteReader r) {
   MessageView v;
   v.channel_id = r.get<std::uint16_t>("message.channel_id");
@@ -139,6 +150,10 @@ class RecordHandlers {
     s_.channels[x.id] = x;
   }
 
+  void metadata(ByteReader r) {
+    if (build_summary_) s_.metadata.push_back(parse_metadata(r));
+  }
+
   void message(ByteReader r) {
     const MessageView m = parse_message(r);
     if (build_summary_) count_message(s_.statistics, m);
@@ -156,6 +171,9 @@ class RecordHandlers {
         break;
       case Opcode::message:
         message(r);
+        break;
+      case Opcode::metadata:
+        metadata(r);
         break;
       default:
         break;
@@ -311,6 +329,29 @@ bool McapReader::read_summary_section(std::string& why) {
       case Opcode::chunk_index:
         ++summary_.chunk_compressions[parse_chunk_index_compression(r)];
         break;
+      case Opcode::metadata_index: {
+        const auto at = r.get<std::uint64_t>("metadata_index.offset");
+        const auto length = r.get<std::uint64_t>("metadata_index.length");
+        if (at < sizeof kMcapMagic || length < kRecordPrefix || at > summary_start ||
+            length > summary_start - at) {
+          why = "a MetadataIndex points outside the data section";
+          summary_ = McapSummary{};
+          summary_.file_size = size_;
+          return false;
+        }
+        ByteReader mp(bytes(at, kRecordPrefix));
+        if (mp.get<std::uint8_t>("metadata.opcode") !=
+                static_cast<std::uint8_t>(Opcode::metadata) ||
+            mp.get<std::uint64_t>("metadata.length") != length - kRecordPrefix) {
+          why = "a MetadataIndex does not point at a Metadata record";
+          summary_ = McapSummary{};
+          summary_.file_size = size_;
+          return false;
+        }
+        summary_.metadata.push_back(
+            parse_metadata(ByteReader(bytes(at + kRecordPrefix, length - kRecordPrefix))));
+        break;
+      }
       default:
         break;
     }
@@ -383,6 +424,12 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
     if (!stop.empty())
       s.recovery_reason += "; scan stopped at byte " + std::to_string(pos) + ": " + stop;
   }
+}
+
+const Metadata* find_metadata(const McapSummary& summary, const std::string& name) {
+  for (const Metadata& m : summary.metadata)
+    if (m.name == name) return &m;
+  return nullptr;
 }
 
 void McapReader::for_each_message(const std::function<void(const MessageView&)>& f) const {

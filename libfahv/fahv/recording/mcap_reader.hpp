@@ -14,6 +14,7 @@
 #include <map>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "fahv/recording/mcap_records.hpp"
 #include "fahv/recording/mcap_writer.hpp"  // McapError
@@ -37,11 +38,15 @@ struct McapSummary {
   std::map<std::uint16_t, Channel> channels;
   Statistics statistics;                                    // counts, time range, chunk count
   std::map<std::string, std::uint32_t> chunk_compressions;  // "zstd"/"lz4"/"" -> chunks
+  std::vector<Metadata> metadata;                           // Metadata records, in file order
   SummarySource source = SummarySource::summary;
   std::string recovery_reason;  // why the footer/summary was not used
   std::uint64_t file_size = 0;
   std::uint64_t readable_bytes = 0;  // recovery: end of the last complete record
 };
+
+/// The first Metadata record called `name`, or null.
+const Metadata* find_metadata(const McapSummary& summary, const std::string& name);
 
 enum class ReadMode { automatic, force_recovery };
 

@@ -58,6 +58,19 @@ struct ChunkIndex {
   std::uint64_t uncompressed_size = 0;
 };
 
+// A Metadata record: a named string map (rosbag2 writes one named "rosbag2").
+struct Metadata {
+  std::string name;
+  std::map<std::string, std::string> metadata;
+};
+
+// Where a Metadata record is (summary section), so a reader finds it without a scan.
+struct MetadataIndex {
+  std::uint64_t offset = 0;  // of the record's opcode byte
+  std::uint64_t length = 0;  // of the whole record, prefix included
+  std::string name;
+};
+
 struct Statistics {
   std::uint64_t message_count = 0;
   std::uint16_t schema_count = 0;

@@ -103,6 +103,26 @@ void append_message_index(Bytes& out, std::uint16_t channel,
   });
 }
 
+void append_metadata(Bytes& out, const Metadata& m) {
+  append_record(out, Opcode::metadata, [&](ByteWriter& w) {
+    w.str(m.name);
+    put_prefixed(w, [&] {
+      for (const auto& [k, v] : m.metadata) {
+        w.str(k);
+        w.str(v);
+      }
+    });
+  });
+}
+
+void append_metadata_index(Bytes& out, const MetadataIndex& mi) {
+  append_record(out, Opcode::metadata_index, [&](ByteWriter& w) {
+    w.put<std::uint64_t>(mi.offset);
+    w.put<std::uint64_t>(mi.length);
+    w.str(mi.name);
+  });
+}
+
 void append_data_end(Bytes& out, std::uint32_t data_crc) {
   append_record(out, Opcode::data_end, [&](ByteWriter& w) { w.put<std::uint32_t>(data_crc); });
 }
@@ -321,6 +341,18 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
   if (chunk_.size() >= options_.chunk_size) flush_chunk();
 }
 
+void McapWriter::add_metadata(const std::string& name,
+                              const std::map<std::string, std::string>& metadata) {
+  require_open("add a metadata record");
+  flush_chunk();
+  out_.clear();
+  append_metadata(out_, Metadata{name, metadata});
+  const MetadataIndex index{offset_, out_.size(), name};
+  write_out(out_, "a metadata record");
+  metadata_indexes_.push_back(index);
+  ++stats_.metadata_count;
+}
+
 void McapWriter::flush_chunk() {
   require_open("flush a chunk");
   if (chunk_messages_ == 0) return;
@@ -372,6 +404,9 @@ void McapWriter::write_summary_and_footer() {
                [&] { append_statistics(out_, stats_); });
   append_group(out_, offset_, Opcode::chunk_index, chunk_indexes_.empty(), groups, [&] {
     for (const auto& ci : chunk_indexes_) append_chunk_index(out_, ci);
+  });
+  append_group(out_, offset_, Opcode::metadata_index, metadata_indexes_.empty(), groups, [&] {
+    for (const auto& mi : metadata_indexes_) append_metadata_index(out_, mi);
   });
   const std::uint64_t summary_offset_start = offset_ + out_.size();
   append_summary_offsets(out_, groups);

@@ -69,6 +69,10 @@ class McapWriter {
   // data: the serialized message (for cdr, with its 4-byte encapsulation header).
   void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
              std::uint64_t publish_time_ns, std::span<const std::byte> data);
+  // Writes a Metadata record outside any chunk, after the open chunk (flushed
+  // first), so it lands in the file at once; a MetadataIndex for it goes into
+  // the summary.
+  void add_metadata(const std::string& name, const std::map<std::string, std::string>& metadata);
   // Writes the open chunk (if it holds any message) and its message indexes.
   void flush_chunk();
   // Writes the rest of the file. Idempotent.
@@ -76,6 +80,8 @@ class McapWriter {
 
   const std::filesystem::path& path() const { return path_; }
   const Statistics& statistics() const { return stats_; }
+  const std::vector<Schema>& schemas() const { return schemas_; }
+  const std::vector<Channel>& channels() const { return channels_; }
 
  private:
   void write_out(const std::vector<std::byte>& bytes, const char* what);
@@ -92,6 +98,7 @@ class McapWriter {
   std::vector<Schema> schemas_;
   std::vector<Channel> channels_;
   std::vector<ChunkIndex> chunk_indexes_;
+  std::vector<MetadataIndex> metadata_indexes_;
   Statistics stats_;
 
   // The open chunk.

@@ -137,8 +137,10 @@ MsgDef parse_msg(std::string_view type_name, std::string_view text) {
         f.array_size = parse_size(inside, where);
       }
     }
-    if (const auto le = type.find("<="); le != std::string_view::npos)
-      type = type.substr(0, le);  // string<=N
+    if (const auto le = type.find("<="); le != std::string_view::npos) {
+      f.string_bound = parse_size(type.substr(le + 2), where);  // string<=N
+      type = type.substr(0, le);
+    }
     if (type == "wstring") throw MsgParseError(where + ": wstring fields are not supported.");
     f.primitive = primitive_of(type);
     if (f.primitive == Primitive::none) f.complex = normalize_type_name(type, pkg);

@@ -51,8 +51,9 @@ struct FieldDef {
   Primitive primitive = Primitive::none;  // none: complex type
   std::string complex;                    // normalized "pkg/Type" when primitive == none
   ArrayKind array = ArrayKind::none;
-  std::size_t array_size = 0;  // fixed size, or the bound of a bounded sequence
-  std::string comment;         // trailing comment text, '#' and spaces removed
+  std::size_t array_size = 0;    // fixed size, or the bound of a bounded sequence
+  std::size_t string_bound = 0;  // N of string<=N (0: unbounded, or not a string)
+  std::string comment;           // trailing comment text, '#' and spaces removed
 };
 
 struct MsgDef {

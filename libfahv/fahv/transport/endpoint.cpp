@@ -92,7 +92,7 @@ class WriterCore::Listener : public dds::DataWriterListener {
 
 WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
                        std::string_view type_name, QosProfile profile, Lane lane)
-    : EndpointCore(std::move(participant), std::string(topic_name), false),
+    : EndpointCore(std::move(participant), lane_topic_name(topic_name, lane), false),
       listener_(std::make_unique<Listener>(matches_, *participant_, topic_name_)),
       lane_(lane) {
   dds::Topic& topic = participant_->topic(topic_name_, type_name, profile);
@@ -171,7 +171,7 @@ class ReaderCore::Listener : public dds::DataReaderListener {
 ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string_view topic_name,
                        std::string_view type_name, QosProfile profile,
                        std::function<void(dds::DataReader&)> on_data, Lane lane)
-    : EndpointCore(std::move(participant), std::string(topic_name), true),
+    : EndpointCore(std::move(participant), lane_topic_name(topic_name, lane), true),
       listener_(
           std::make_unique<Listener>(matches_, *participant_, topic_name_, std::move(on_data))),
       lane_(lane) {

@@ -15,6 +15,7 @@
 #include "builtin_interfaces/msg/TimePubSubTypes.h"
 #include "fahv/transport/messages.hpp"
 #include "fahv/transport/qos.hpp"
+#include "fahv/transport/ros_graph.hpp"
 #include "fahv_msgs/msg/ControlPubSubTypes.h"
 #include "fahv_msgs/msg/PlantStatePubSubTypes.h"
 #include "fahv_msgs/msg/ReferencePubSubTypes.h"
@@ -95,6 +96,10 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name,
   }
   dds::DomainParticipantQos pq = dds::PARTICIPANT_QOS_DEFAULT;
   pq.name(name_);
+  // ROS 2 reads a participant's security enclave from its user data (ros_graph.hpp).
+  const std::string enclave = kRosEnclaveUserData;
+  pq.user_data().data_vec(
+      std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
   auto& discovery = pq.wire_protocol().builtin.discovery_config;
   discovery.leaseDuration = to_duration(options.lease);
   discovery.leaseDuration_announcementperiod = to_duration(options.announcement_period);

@@ -150,17 +150,18 @@ std::string describe_qos(QosProfile profile) {
 
 std::string offered_qos_profiles_yaml(QosProfile profile) {
   const Settings s = settings(profile);
-  // rmw enums: history 1 keep_last, 2 keep_all; reliability 1 reliable,
-  // 2 best_effort; durability 1 transient_local, 2 volatile; liveliness 1 automatic.
+  // rosbag2 bag metadata version 9 (ROS 2 Jazzy): enums as rmw's strings
+  // (rmw_qos_*_policy_to_str); durations as sec/nsec, RMW_DURATION_INFINITE
+  // for infinite.
   const char* infinite = "    sec: 9223372036\n    nsec: 854775807\n";
   std::ostringstream o;
-  o << "- history: " << (s.keep_all ? 2 : 1) << "\n"
+  o << "- history: " << (s.keep_all ? "keep_all" : "keep_last") << "\n"
     << "  depth: " << (s.keep_all ? 0 : s.depth) << "\n"
-    << "  reliability: " << (s.reliable ? 1 : 2) << "\n"
-    << "  durability: 2\n"
+    << "  reliability: " << (s.reliable ? "reliable" : "best_effort") << "\n"
+    << "  durability: volatile\n"
     << "  deadline:\n"
     << infinite << "  lifespan:\n"
-    << infinite << "  liveliness: 1\n"
+    << infinite << "  liveliness: automatic\n"
     << "  liveliness_lease_duration:\n"
     << infinite << "  avoid_ros_namespace_conventions: false\n";
   return o.str();

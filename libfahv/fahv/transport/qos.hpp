@@ -62,9 +62,11 @@ eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile);
 std::string describe_qos(QosProfile profile);
 
 // The writer QoS as rosbag2 records it in `offered_qos_profiles` (MCAP channel
-// metadata, rosbag2 "humble" YAML: a list with one map per publisher; enums as
-// rmw integers, infinite durations as RMW_DURATION_INFINITE, i.e. sec
-// 9223372036 / nsec 854775807).
+// metadata): the YAML of rosbag2 bag metadata version 9 (ROS 2 Jazzy), a list
+// with one map per publisher; enums as rmw's strings (keep_last, reliable,
+// volatile, automatic), infinite durations as RMW_DURATION_INFINITE, i.e. sec
+// 9223372036 / nsec 854775807. Integer enums would be misread as UNKNOWN by a
+// Jazzy reader of a version-9 bag.
 std::string offered_qos_profiles_yaml(QosProfile profile);
 
 // Short name: "lockstep" / "lookahead" / "batch" / "best_effort".

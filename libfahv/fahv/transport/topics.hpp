@@ -27,6 +27,18 @@ enum class Lane {
   lockstep,    // partition kLockstepPartition
 };
 inline constexpr std::string_view kLockstepPartition = "fahv_lockstep";
+// On the lockstep lane the DDS topic name also differs: "rt/fahv/plant/state"
+// becomes "fahv_lockstep/fahv/plant/state". ROS 2 maps only "rt/" names to
+// topics, so its tools and other vendors' ROS readers never see the lane (a
+// partition alone left a second, PARTITION-incompatible publisher on the ROS
+// topic).
+inline constexpr std::string_view kLockstepTopicPrefix = "fahv_lockstep/";
+/// The DDS topic name of `dds_name` on `lane`.
+inline std::string lane_topic_name(std::string_view dds_name, Lane lane) {
+  if (lane != Lane::lockstep) return std::string(dds_name);
+  if (dds_name.starts_with("rt/")) dds_name.remove_prefix(3);
+  return std::string(kLockstepTopicPrefix) + std::string(dds_name);
+}
 
 struct TopicInfo {
   std::string_view dds_name;   // "rt/fahv/plant/state"
@@ -75,7 +87,37 @@ inline constexpr TopicInfo control_batch{
 inline constexpr TopicInfo reference_batch{
     "rt/fahv/_batch/reference", "/fahv/_batch/reference", "fahv_msgs/msg/ReferenceBatch",
     "fahv_msgs::msg::dds_::ReferenceBatch_", node::reference, QosProfile::batch};
+
+// Monitor topics: every sample of simulated time k * kMonitorPeriodS of state,
+// reference and control (lockstep/observation_writer.hpp), in bursts of at
+// most 8 at least 5 ms apart, so that a reader with the ROS 2 default QoS
+// (reliable, keep last 10) gets each one. Same types and QoS as the per-step
+// topics.
+inline constexpr TopicInfo plant_state_monitor{
+    "rt/fahv/monitor/plant/state", "/fahv/monitor/plant/state", "fahv_msgs/msg/PlantState",
+    "fahv_msgs::msg::dds_::PlantState_", node::plant, QosProfile::lookahead};
+inline constexpr TopicInfo reference_monitor{
+    "rt/fahv/monitor/reference", "/fahv/monitor/reference", "fahv_msgs/msg/Reference",
+    "fahv_msgs::msg::dds_::Reference_", node::reference, QosProfile::lookahead};
+inline constexpr TopicInfo control_monitor{
+    "rt/fahv/monitor/control", "/fahv/monitor/control", "fahv_msgs/msg/Control",
+    "fahv_msgs::msg::dds_::Control_", node::controller, QosProfile::lookahead};
 // clang-format on
+/// Each per-step topic and its monitor topic.
+struct MonitorFeed {
+  TopicInfo per_step;
+  TopicInfo monitor;
+};
+inline constexpr std::array<MonitorFeed, 3> monitor_feeds{{{plant_state, plant_state_monitor},
+                                                           {reference, reference_monitor},
+                                                           {control, control_monitor}}};
+/// The monitor topic of a per-step topic, if it has one.
+constexpr std::optional<TopicInfo> monitor_of(std::string_view per_step_dds_name) {
+  for (const MonitorFeed& f : monitor_feeds) {
+    if (f.per_step.dds_name == per_step_dds_name) return f.monitor;
+  }
+  return std::nullopt;
+}
 /// Each batch feed and the per-step topic whose samples it carries.
 struct BatchFeed {
   TopicInfo batch;

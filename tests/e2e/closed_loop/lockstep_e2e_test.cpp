@@ -117,8 +117,10 @@ TEST(LockstepE2E, StartUpTimeoutNamesTheMissingPeers) {
   EXPECT_EQ(g.exit_code(p), app::kExitPeerLost);
   const std::string log = g.log(p);
   EXPECT_NE(log.find("peers missing after 1 s"), std::string::npos) << log;
-  EXPECT_NE(log.find("no subscriber matched on rt/fahv/plant/state (missing: controller_node)"),
-            std::string::npos)
+  EXPECT_NE(
+      log.find(
+          "no subscriber matched on fahv_lockstep/fahv/plant/state (missing: controller_node)"),
+      std::string::npos)
       << log;
   EXPECT_NE(log.find("no subscriber matched on rt/clock (missing: reference_node)"),
             std::string::npos)

@@ -8,6 +8,6 @@ endif()
 
 fahv_add_gtest(test_recorder_e2e
   SOURCES recorder_e2e_test.cpp
-  DEPS fahv::app fahv::recording fahv::transport fahv_test_support LABEL e2e TIMEOUT 240)
+  DEPS fahv::app fahv::recording fahv::transport fahv_test_support ${FAHV_YAML_TARGET} LABEL e2e TIMEOUT 240)
 add_dependencies(test_recorder_e2e recorder_node plant_node reference_node controller_node synthesis_tool)
 target_compile_definitions(test_recorder_e2e PRIVATE FAHV_NODE="${FAHV_NODE_EXECUTABLE}")

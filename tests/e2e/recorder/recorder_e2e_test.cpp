@@ -3,6 +3,7 @@
 // (150-159).
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <cmath>
@@ -24,6 +25,8 @@
 #include "fahv/recording/cdr_fields.hpp"
 #include "fahv/recording/mcap_reader.hpp"
 #include "fahv/recording/msg_schema.hpp"
+#include "fahv/recording/rosbag2_metadata.hpp"
+#include "fahv/recording/type_hash.hpp"
 #include "fahv/transport/topics.hpp"
 
 namespace {
@@ -189,7 +192,8 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
   require_npm_reader();
   const double horizon = 3.0;
   Flight run("full", 150, horizon);
-  ChildProcess& recorder = run.start_recorder();
+  const auto wall_before = std::chrono::system_clock::now().time_since_epoch();
+  ChildProcess& recorder = run.start_recorder({"--bag-metadata"});
   run.start_nodes();
   for (const char* n : {"plant_node", "reference_node", "controller_node"}) {
     const auto code = run.proc(n).wait_for(90s);
@@ -224,6 +228,64 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
     EXPECT_EQ(reader.summary().schemas.at(ch.schema_id).encoding, "ros2msg") << ch.topic;
   }
 
+  // The time base is the wall clock of this run (ns since the Unix epoch).
+  const auto wall_after = std::chrono::system_clock::now().time_since_epoch();
+  const auto base_opt = fahv::recording::time_base_ns(reader.summary());
+  ASSERT_TRUE(base_opt.has_value());
+  const std::uint64_t base = *base_opt;
+  EXPECT_GE(base, static_cast<std::uint64_t>(
+                      std::chrono::duration_cast<std::chrono::nanoseconds>(wall_before).count()));
+  EXPECT_LE(base, static_cast<std::uint64_t>(
+                      std::chrono::duration_cast<std::chrono::nanoseconds>(wall_after).count()));
+  EXPECT_EQ(reader.summary().statistics.message_start_time, base) << "step 0 at simulated t = 0";
+
+  // Each channel carries the RIHS01 hash of its type, from the .msg files.
+  for (const auto& [id, c] : reader.summary().channels) {
+    const std::string type = reader.summary().schemas.at(c.schema_id).name;
+    EXPECT_EQ(c.metadata.at("topic_type_hash"),
+              fahv::recording::rihs01_hash_from_idl(fahv::recording::default_idl_dir(), type))
+        << c.topic;
+  }
+  // The rosbag2 record (Jazzy) and metadata.yaml agree with the file's summary.
+  const auto* rosbag2 = fahv::recording::find_metadata(reader.summary(), "rosbag2");
+  ASSERT_NE(rosbag2, nullptr);
+  EXPECT_EQ(rosbag2->metadata.at("ROS_DISTRO"), "jazzy");
+  const YAML::Node yaml = YAML::LoadFile((run.dir() / "metadata.yaml").string());
+  for (const YAML::Node& m : {YAML::Load(rosbag2->metadata.at("serialized_metadata")),
+                              yaml["rosbag2_bagfile_information"]}) {
+    const auto& st = reader.summary().statistics;
+    EXPECT_EQ(m["version"].as<int>(), 9);
+    EXPECT_EQ(m["storage_identifier"].as<std::string>(), "mcap");
+    EXPECT_EQ(m["starting_time"]["nanoseconds_since_epoch"].as<std::uint64_t>(),
+              st.message_start_time);
+    EXPECT_EQ(m["duration"]["nanoseconds"].as<std::uint64_t>(),
+              st.message_end_time - st.message_start_time);
+    EXPECT_EQ(m["message_count"].as<std::uint64_t>(), st.message_count);
+    EXPECT_EQ(m["relative_file_paths"][0].as<std::string>(), "recording.mcap");
+    EXPECT_EQ(m["files"][0]["path"].as<std::string>(), "recording.mcap");
+    EXPECT_EQ(m["files"][0]["message_count"].as<std::uint64_t>(), st.message_count);
+    EXPECT_EQ(m["compression_format"].as<std::string>(), "");
+    EXPECT_EQ(m["compression_mode"].as<std::string>(), "");
+    EXPECT_EQ(m["custom_data"]["sim_time_epoch_ns"].as<std::string>(), std::to_string(base));
+    EXPECT_EQ(m["ros_distro"].as<std::string>(), "jazzy");
+    std::map<std::string, std::uint64_t> listed;
+    for (const auto& t : m["topics_with_message_count"]) {
+      const auto tm = t["topic_metadata"];
+      const std::string name = tm["name"].as<std::string>();
+      listed[name] = t["message_count"].as<std::uint64_t>();
+      EXPECT_EQ(tm["serialization_format"].as<std::string>(), "cdr") << name;
+      const auto q = tm["offered_qos_profiles"][0];
+      EXPECT_EQ(q["reliability"].as<std::string>(), "reliable") << name;
+      EXPECT_EQ(q["durability"].as<std::string>(), "volatile") << name;
+      EXPECT_EQ(q["liveliness"].as<std::string>(), "automatic") << name;
+      EXPECT_EQ(tm["type_description_hash"].as<std::string>(),
+                fahv::recording::rihs01_hash_from_idl(fahv::recording::default_idl_dir(),
+                                                      tm["type"].as<std::string>()))
+          << name;
+    }
+    EXPECT_EQ(listed, expected);
+  }
+
   // Decoded state values equal the trace's (both exact: %.17g round-trips).
   const std::size_t ct = trace.col("t"), ch = trace.col("x.h"), cv = trace.col("x.V");
   // Where recorder_node looks for the final state (tests/unit/recording checks
@@ -240,10 +302,10 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
     EXPECT_EQ(cdr_at<double>(m.data, 16), std::stod(row[ct])) << "step " << step;
     EXPECT_EQ(cdr_at<double>(m.data, 24), std::stod(row[ch])) << "step " << step;
     EXPECT_EQ(cdr_at<double>(m.data, 32), std::stod(row[cv])) << "step " << step;
-    // log time = the stamp = simulated time
+    // log time = the run's time base + the stamp (simulated time)
     const auto sec = cdr_at<std::int32_t>(m.data, 0);
     const auto nsec = cdr_at<std::uint32_t>(m.data, 4);
-    EXPECT_EQ(m.log_time, static_cast<std::uint64_t>(sec) * 1000000000ULL + nsec);
+    EXPECT_EQ(m.log_time, base + static_cast<std::uint64_t>(sec) * 1000000000ULL + nsec);
     last_status = cdr_at<std::uint8_t>(m.data, status_at);
     ++states;
   });
@@ -256,6 +318,16 @@ TEST(RecorderE2E, RecordsEveryMessageOfADistributedRun) {
   const Json root = JsonParser(r.out).parse();
   EXPECT_EQ(root["mode"].text, "indexed");
   EXPECT_EQ(root["profile"].text, "ros2");
+  // ... and finds the rosbag2 record through the summary's MetadataIndex.
+  bool found_rosbag2 = false;
+  for (const Json& m : root["metadata"].items) {
+    if (m["name"].text != "rosbag2") continue;
+    found_rosbag2 = true;
+    EXPECT_EQ(m["metadata"]["ROS_DISTRO"].text, "jazzy");
+    EXPECT_EQ(m["metadata"]["serialized_metadata"].text,
+              rosbag2->metadata.at("serialized_metadata"));
+  }
+  EXPECT_TRUE(found_rosbag2) << r.out.substr(0, 2000);
   EXPECT_EQ(root["messageCount"].number(), static_cast<double>(3 * n + 2 + ticks));
   for (const auto& [topic, count] : expected) {
     EXPECT_EQ(root["topics"][topic]["count"].number(), static_cast<double>(count)) << topic;

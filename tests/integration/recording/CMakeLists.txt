@@ -10,8 +10,8 @@ add_executable(mcap_forever_writer forever_writer.cpp)
 target_link_libraries(mcap_forever_writer PRIVATE fahv::recording fahv_warnings)
 
 fahv_add_gtest(test_recording_integration
-  SOURCES npm_reader_test.cpp kill_test.cpp plot_run_test.cpp
-  DEPS fahv::recording fahv_test_support LABEL integration TIMEOUT 300)
+  SOURCES npm_reader_test.cpp kill_test.cpp plot_run_test.cpp ros_graph_npm_test.cpp
+  DEPS fahv::recording fahv::transport fahv_test_support LABEL integration TIMEOUT 300)
 add_dependencies(test_recording_integration mcap_forever_writer fahv_bag)
 target_compile_definitions(test_recording_integration PRIVATE
   FAHV_NODE="${FAHV_NODE_EXECUTABLE}"

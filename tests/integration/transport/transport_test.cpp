@@ -1,4 +1,4 @@
-// fahv::transport over real DDS. Each test uses its own domain id (110-120) so
+// fahv::transport over real DDS. Each test uses its own domain id (110-120, 210, 214) so
 // that it can run in parallel with other tests.
 #include "fahv/transport/transport.hpp"
 
@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -18,6 +19,8 @@
 #include "child_process.hpp"
 #include "fahv/lockstep/message_conversion.hpp"
 #include "fahv/lockstep/observation_writer.hpp"
+#include "fahv/transport/raw_reader.hpp"
+#include "fahv/transport/ros_graph.hpp"
 
 using namespace fahv::transport;
 using namespace fahv::lockstep;
@@ -216,6 +219,9 @@ TEST(TransportLanes, LockstepLaneIsPrivateObservableLaneIsTheDefaultPartition) {
   EXPECT_EQ(g.step(), 8u);
   EXPECT_FALSE(lockstep_reader.try_take(g));
   EXPECT_FALSE(observable_reader.try_take(g));
+  // The lane has its own, non-ROS topic name: nothing extra on rt/fahv/plant/state.
+  EXPECT_EQ(lockstep_writer.topic_name(), "fahv_lockstep/fahv/plant/state");
+  EXPECT_EQ(observable_writer.topic_name(), "rt/fahv/plant/state");
 }
 
 using fahv::lockstep::ObserverFeeds;
@@ -223,7 +229,7 @@ using fahv::lockstep::ObserverFeeds;
 TEST(TransportLanes, PerStepCopyDeliversEverySampleInOrderInBursts) {
   Participant pub(118, "obs_pub"), sub(118, "obs_sub");
   using Feeds = ObserverFeeds<fahv_msgs::msg::PlantStateBatch>;
-  Feeds observers(pub);
+  Feeds observers(pub, 0.001);
   PlantState s;
   s.step(999);
   observers.add(s);  // nobody matched yet: dropped, as on a volatile topic
@@ -244,10 +250,40 @@ TEST(TransportLanes, PerStepCopyDeliversEverySampleInOrderInBursts) {
   EXPECT_FALSE(reader.try_take(extra));
 }
 
+TEST(TransportLanes, MonitorTopicCarriesEveryTenthStepAndTheLast) {
+  Participant pub(210, "mon_pub"), sub(210, "mon_sub");
+  using Feeds = ObserverFeeds<fahv_msgs::msg::PlantStateBatch>;
+  Feeds observers(pub, 0.001);  // 1 ms steps: a monitor sample every 10 steps
+  Reader<PlantState> reader(sub, fahv::transport::topic::plant_state_monitor.dds_name,
+                            fahv::transport::QosProfile::lookahead);
+  ASSERT_TRUE(wait_for_peers("test", {observers.monitor_endpoint(), reader}, 10s));
+  EXPECT_EQ(observers.per_step_endpoint().matched_count(), 0u);
+  constexpr std::uint64_t n = 155;
+  PlantState s;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    s.step(k);
+    observers.add(s, k + 1 == n);
+  }
+  ASSERT_TRUE(observers.finish(5s));
+  std::vector<std::uint64_t> want;
+  for (std::uint64_t k = 0; k < n; k += 10) want.push_back(k);
+  want.push_back(n - 1);
+  for (std::uint64_t k : want) {
+    PlantState g;
+    ASSERT_TRUE(reader.wait_take(g, 2s)) << "monitor sample of step " << k << " missing";
+    EXPECT_EQ(g.step(), k);
+  }
+  PlantState extra;
+  EXPECT_FALSE(reader.wait_take(extra, 200ms));
+  EXPECT_EQ(fahv::lockstep::monitor_every(0.001), 10u);
+  EXPECT_EQ(fahv::lockstep::monitor_every(0.0005), 20u);
+  EXPECT_EQ(fahv::lockstep::monitor_every(0.02), 1u);
+}
+
 TEST(TransportLanes, BatchFeedSendsFullBatchesThenTheRest) {
   Participant pub(119, "batch_pub"), sub(119, "batch_sub");
   using Feeds = ObserverFeeds<fahv_msgs::msg::ControlBatch>;
-  Feeds observers(pub);  // nobody reads the per-step copy: it sends nothing
+  Feeds observers(pub, 0.001);  // nobody reads the per-step copy: it sends nothing
   Reader<fahv_msgs::msg::ControlBatch> reader(sub);
   ASSERT_TRUE(wait_for_peers("test", {observers.batch_endpoint(), reader}, 10s));
   constexpr std::uint64_t n = 130;  // 64 + 64 + 2
@@ -271,7 +307,7 @@ TEST(TransportLanes, BatchFeedFlushSendsWhatIsBufferedAtOnce) {
   // reference_node sends each look-ahead window this way: a burst, then flush().
   Participant pub(120, "flush_pub"), sub(120, "flush_sub");
   using Feeds = ObserverFeeds<fahv_msgs::msg::ReferenceBatch>;
-  Feeds feeds(pub);
+  Feeds feeds(pub, 0.001);
   Reader<fahv_msgs::msg::ReferenceBatch> reader(sub);
   ASSERT_TRUE(wait_for_peers("test", {feeds.batch_endpoint(), reader}, 10s));
   Reference r;
@@ -367,4 +403,58 @@ TEST(TransportPeers, KilledPeerIsReportedLostWithinLease) {
   // The reader unmatches the dead writer too.
   for (int i = 0; i < 100 && reader.matched_count() > 0; ++i) std::this_thread::sleep_for(20ms);
   EXPECT_EQ(reader.matched_count(), 0u);
+}
+
+// ros_discovery_info (ROS 2's node graph): a second participant reads the
+// sample a node publishes and finds its GUID, name and endpoints.
+TEST(RosGraph, DiscoveryInfoNamesTheNodeAndItsEndpoints) {
+  using namespace fahv::transport;
+  Participant node(214, "graph_node"), probe(214, "graph_probe");
+  Writer<PlantState> w1(node);
+  Writer<Control> w2(node, Lane::lockstep);
+  Reader<Control> r1(node);
+  std::mutex m;
+  std::vector<std::vector<std::byte>> got;
+  RawReader raw(
+      probe, RawReaderOptions{kRosDiscoveryTopic, kRosDiscoveryType, QosProfile::lookahead, true},
+      [&](RawSample&& s) {
+        std::lock_guard lock(m);
+        got.push_back(std::move(s.data));
+      });
+  RosGraphAnnouncer graph(node, "graph_node");
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  for (;;) {
+    {
+      std::lock_guard lock(m);
+      if (!got.empty()) break;
+    }
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "no ros_discovery_info sample";
+    std::this_thread::sleep_for(100ms);
+    graph.announce();
+  }
+  std::vector<std::byte> d;
+  {
+    std::lock_guard lock(m);
+    d = got.front();
+  }
+  ASSERT_GE(d.size(), 4u + 16u + 4u);
+  EXPECT_EQ(std::to_integer<int>(d[1]), 1) << "CDR little endian";
+  auto u32 = [&](std::size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, d.data() + at, 4);
+    return v;
+  };
+  for (std::size_t i = 0; i < 16; ++i)
+    EXPECT_EQ(std::to_integer<std::uint8_t>(d[4 + i]), graph.participant_gid()[i]);
+  EXPECT_EQ(u32(20), 1u) << "one node";
+  EXPECT_EQ(u32(24), 2u);  // "/" and its NUL
+  EXPECT_EQ(std::to_integer<char>(d[28]), '/');
+  EXPECT_EQ(u32(32), 11u);  // "graph_node" and its NUL
+  EXPECT_EQ(std::memcmp(d.data() + 36, "graph_node", 10), 0);
+  EXPECT_EQ(u32(48), 1u) << "readers: r1";
+  EXPECT_EQ(u32(48 + 4 + 16), 2u) << "writers: w1 and the lockstep-lane w2";
+  EXPECT_EQ(d.size(), 48u + 4 + 16 + 4 + 2 * 16);
+  // Every endpoint GID starts with the participant's GUID prefix.
+  for (const auto& g : graph.entities().writers)
+    EXPECT_EQ(std::memcmp(g.data(), graph.participant_gid().data(), 12), 0);
 }

@@ -187,12 +187,17 @@ TEST(TransportQos, BestEffortIsKeepLast1) {
 TEST(TransportQos, OfferedQosProfilesYamlIsRosbag2Style) {
   const std::string lockstep = offered_qos_profiles_yaml(QosProfile::lockstep);
   const std::string best_effort = offered_qos_profiles_yaml(QosProfile::best_effort);
-  EXPECT_EQ(lockstep.rfind("- history: 2\n  depth: 0\n  reliability: 1\n  durability: 2\n", 0), 0u)
+  EXPECT_EQ(
+      lockstep.rfind(
+          "- history: keep_all\n  depth: 0\n  reliability: reliable\n  durability: volatile\n", 0),
+      0u)
       << lockstep;
-  EXPECT_EQ(best_effort.rfind("- history: 1\n  depth: 1\n  reliability: 2\n  durability: 2\n", 0),
+  EXPECT_EQ(best_effort.rfind("- history: keep_last\n  depth: 1\n  reliability: best_effort\n  "
+                              "durability: volatile\n",
+                              0),
             0u)
       << best_effort;
-  for (const char* key : {"deadline:", "lifespan:", "liveliness: 1",
+  for (const char* key : {"deadline:", "lifespan:", "liveliness: automatic",
                           "liveliness_lease_duration:", "avoid_ros_namespace_conventions: false",
                           "sec: 9223372036", "nsec: 854775807"}) {
     EXPECT_NE(lockstep.find(key), std::string::npos) << key;

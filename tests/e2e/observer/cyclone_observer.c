@@ -1,0 +1,156 @@
+/* cyclone_observer: the observer_probe of this folder written against a
+ * second DDS vendor, Eclipse Cyclone DDS (C API), with the ROS 2 default reader
+ * QoS (reliable, keep last DEPTH, volatile):
+ *
+ *   cyclone_observer DOMAIN NAME DEPTH TIMEOUT_S TOPIC...
+ *
+ * TOPIC: DDS names of per-step or monitor topics ("rt/fahv/monitor/control").
+ * Ends once a PlantState with status != 0 arrived on every PlantState topic
+ * read and 1 s passed without data, or after TIMEOUT_S (exit 1). Prints
+ *   {"topics": {"rt/...": {"received": N, "steps": [k0, k1, ...]}}}
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dds/dds.h"
+#include "fahv_cyclone_types.h"
+
+#define MAX_TOPICS 8
+#define MAX_STEPS 400000
+
+enum kind { STATE, REFERENCE, CONTROL };
+
+struct topic_read {
+  const char* name;
+  enum kind kind;
+  dds_entity_t reader;
+  unsigned long long* steps;
+  size_t count;
+  int final_seen;
+};
+
+static dds_time_t now(void) { return dds_time(); }
+
+int main(int argc, char** argv) {
+  if (argc < 6) {
+    fprintf(stderr, "usage: cyclone_observer DOMAIN NAME DEPTH TIMEOUT_S TOPIC...\n");
+    return 2;
+  }
+  const dds_domainid_t domain = (dds_domainid_t)atoi(argv[1]);
+  const char* name = argv[2];
+  const int32_t depth = atoi(argv[3]);
+  const double timeout_s = atof(argv[4]);
+  const int ntopics = argc - 5;
+  if (ntopics > MAX_TOPICS || depth < 1) {
+    fprintf(stderr, "cyclone_observer: bad arguments\n");
+    return 2;
+  }
+  dds_qos_t* pqos = dds_create_qos();
+  dds_qset_entity_name(pqos, name);
+  const dds_entity_t participant = dds_create_participant(domain, pqos, NULL);
+  dds_delete_qos(pqos);
+  if (participant < 0) {
+    fprintf(stderr, "cyclone_observer: dds_create_participant: %s\n", dds_strretcode(-participant));
+    return 2;
+  }
+  dds_qos_t* rqos = dds_create_qos();
+  dds_qset_reliability(rqos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(rqos, DDS_DURABILITY_VOLATILE);
+  dds_qset_history(rqos, DDS_HISTORY_KEEP_LAST, depth);
+
+  struct topic_read reads[MAX_TOPICS];
+  memset(reads, 0, sizeof reads);
+  for (int i = 0; i < ntopics; ++i) {
+    struct topic_read* r = &reads[i];
+    r->name = argv[5 + i];
+    const dds_topic_descriptor_t* desc = NULL;
+    if (strstr(r->name, "plant/state")) {
+      r->kind = STATE;
+      desc = &fahv_msgs_msg_dds__PlantState__desc;
+    } else if (strstr(r->name, "reference")) {
+      r->kind = REFERENCE;
+      desc = &fahv_msgs_msg_dds__Reference__desc;
+    } else if (strstr(r->name, "control")) {
+      r->kind = CONTROL;
+      desc = &fahv_msgs_msg_dds__Control__desc;
+    } else {
+      fprintf(stderr, "cyclone_observer: no type known for topic %s\n", r->name);
+      return 2;
+    }
+    const dds_entity_t topic = dds_create_topic(participant, desc, r->name, NULL, NULL);
+    if (topic < 0) {
+      fprintf(stderr, "cyclone_observer: dds_create_topic %s: %s\n", r->name,
+              dds_strretcode(-topic));
+      return 2;
+    }
+    r->reader = dds_create_reader(participant, topic, rqos, NULL);
+    if (r->reader < 0) {
+      fprintf(stderr, "cyclone_observer: dds_create_reader %s: %s\n", r->name,
+              dds_strretcode(-r->reader));
+      return 2;
+    }
+    r->steps = malloc(sizeof(unsigned long long) * MAX_STEPS);
+  }
+  dds_delete_qos(rqos);
+
+  const dds_time_t start = now();
+  dds_time_t last_data = 0;
+  int rc = 0;
+  for (;;) {
+    int got_any = 0;
+    for (int i = 0; i < ntopics; ++i) {
+      struct topic_read* r = &reads[i];
+      for (;;) {
+        void* samples[1] = {NULL};
+        dds_sample_info_t info[1];
+        union {
+          fahv_msgs_msg_dds__PlantState_ state;
+          fahv_msgs_msg_dds__Reference_ reference;
+          fahv_msgs_msg_dds__Control_ control;
+        } buf;
+        samples[0] = &buf;
+        const int n = dds_take(r->reader, samples, info, 1, 1);
+        if (n <= 0) break;
+        if (!info[0].valid_data) continue;
+        got_any = 1;
+        unsigned long long step = 0;
+        if (r->kind == STATE) {
+          step = buf.state.step;
+          if (buf.state.status != 0) r->final_seen = 1;
+        } else if (r->kind == REFERENCE) {
+          step = buf.reference.step;
+        } else {
+          step = buf.control.step;
+        }
+        if (r->count < MAX_STEPS) r->steps[r->count++] = step;
+      }
+    }
+    if (got_any) last_data = now();
+    int all_final = 1, any_state = 0;
+    for (int i = 0; i < ntopics; ++i) {
+      if (reads[i].kind != STATE) continue;
+      any_state = 1;
+      all_final = all_final && reads[i].final_seen;
+    }
+    if (last_data != 0 && now() - last_data > DDS_SECS(1) && (!any_state || all_final)) break;
+    if ((double)(now() - start) / 1e9 > timeout_s) {
+      fprintf(stderr, "cyclone_observer: timed out after %g s\n", timeout_s);
+      rc = 1;
+      break;
+    }
+    if (!got_any) dds_sleepfor(DDS_MSECS(1));
+  }
+  dds_delete(participant);
+
+  printf("{\"topics\": {");
+  for (int i = 0; i < ntopics; ++i) {
+    printf("%s\"%s\": {\"received\": %zu, \"steps\": [", i ? ", " : "", reads[i].name,
+           reads[i].count);
+    for (size_t k = 0; k < reads[i].count; ++k) printf("%s%llu", k ? "," : "", reads[i].steps[k]);
+    printf("]}");
+    free(reads[i].steps);
+  }
+  printf("}}\n");
+  return rc;
+}

@@ -1,0 +1,202 @@
+// observer_probe: a second DDS process that reads fahvsim topics as a ROS 2
+// subscriber with the default QoS does (reliable, keep last 10, volatile), and
+// prints what it received as JSON, for the observer tests:
+//
+//   observer_probe --domain N --name PARTICIPANT [--depth 10] [--work-us U]
+//                  [--timeout S] TOPIC...
+//
+// TOPIC: a DDS name of a fahvsim per-step or monitor topic ("rt/fahv/plant/state",
+// "rt/fahv/monitor/control", ...). --work-us spends U µs on each sample in the
+// listener, as a slow reader (ros2 topic echo formats every message) does.
+// Ends once a PlantState with status != 0 arrived on every PlantState topic
+// read and 1 s passed without data, or after --timeout (exit 1). Output:
+//   {"topics": {"rt/...": {"received": N, "steps": [k0, k1, ...]}}}
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "fahv_msgs/msg/Control.h"
+#include "fahv_msgs/msg/ControlPubSubTypes.h"
+#include "fahv_msgs/msg/PlantState.h"
+#include "fahv_msgs/msg/PlantStatePubSubTypes.h"
+#include "fahv_msgs/msg/Reference.h"
+#include "fahv_msgs/msg/ReferencePubSubTypes.h"
+
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::atomic<Clock::rep> g_last_data{0};
+
+void busy_wait_us(int us) {
+  if (us <= 0) return;
+  const auto until = Clock::now() + std::chrono::microseconds(us);
+  while (Clock::now() < until) {
+  }
+}
+
+struct TopicRead {
+  std::string name;
+  std::mutex mutex;
+  std::vector<unsigned long long> steps;
+  bool final_seen = false;
+  bool is_state = false;
+};
+
+template <class T>
+class Listener : public fdds::DataReaderListener {
+ public:
+  Listener(TopicRead& out, int work_us) : out_(out), work_us_(work_us) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    T sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      busy_wait_us(work_us_);
+      std::lock_guard lock(out_.mutex);
+      out_.steps.push_back(sample.step());
+      if constexpr (std::is_same_v<T, fahv_msgs::msg::PlantState>) {
+        if (sample.status() != 0) out_.final_seen = true;
+      }
+      g_last_data = Clock::now().time_since_epoch().count();
+    }
+  }
+
+ private:
+  TopicRead& out_;
+  int work_us_;
+};
+
+[[noreturn]] void usage(const char* why) {
+  std::fprintf(stderr,
+               "observer_probe: %s\nusage: observer_probe --domain N --name PARTICIPANT "
+               "[--depth 10] [--work-us U] [--timeout S] TOPIC...\n",
+               why);
+  std::exit(2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int domain = -1, depth = 10, work_us = 0;
+  double timeout_s = 120.0;
+  std::string name;
+  std::vector<std::string> topics;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(("missing value of " + a).c_str());
+      return argv[++i];
+    };
+    if (a == "--domain")
+      domain = std::atoi(value().c_str());
+    else if (a == "--name")
+      name = value();
+    else if (a == "--depth")
+      depth = std::atoi(value().c_str());
+    else if (a == "--work-us")
+      work_us = std::atoi(value().c_str());
+    else if (a == "--timeout")
+      timeout_s = std::atof(value().c_str());
+    else if (a.rfind("--", 0) == 0)
+      usage(("unknown option " + a).c_str());
+    else
+      topics.push_back(a);
+  }
+  if (domain < 0 || name.empty() || topics.empty() || depth < 1) usage("bad arguments");
+
+  fdds::DomainParticipantQos pq = fdds::PARTICIPANT_QOS_DEFAULT;
+  pq.name(name);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipant* participant = factory->create_participant(domain, pq);
+  if (participant == nullptr) usage("cannot create the participant");
+  fdds::Subscriber* subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+
+  // rmw's default profile: reliable, keep last 10, volatile.
+  fdds::DataReaderQos rq = fdds::DATAREADER_QOS_DEFAULT;
+  rq.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  rq.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  rq.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  rq.history().depth = depth;
+
+  std::vector<std::unique_ptr<TopicRead>> reads;
+  std::vector<std::unique_ptr<fdds::DataReaderListener>> listeners;
+  std::vector<fdds::TypeSupport> types;
+  for (const std::string& t : topics) {
+    auto read = std::make_unique<TopicRead>();
+    read->name = t;
+    fdds::TypeSupport type;
+    if (t.find("plant/state") != std::string::npos) {
+      type = fdds::TypeSupport(new fahv_msgs::msg::PlantStatePubSubType());
+      listeners.push_back(std::make_unique<Listener<fahv_msgs::msg::PlantState>>(*read, work_us));
+      read->is_state = true;
+    } else if (t.find("control") != std::string::npos) {
+      type = fdds::TypeSupport(new fahv_msgs::msg::ControlPubSubType());
+      listeners.push_back(std::make_unique<Listener<fahv_msgs::msg::Control>>(*read, work_us));
+    } else if (t.find("reference") != std::string::npos) {
+      type = fdds::TypeSupport(new fahv_msgs::msg::ReferencePubSubType());
+      listeners.push_back(std::make_unique<Listener<fahv_msgs::msg::Reference>>(*read, work_us));
+    } else {
+      usage(("no type known for topic " + t).c_str());
+    }
+    type.register_type(participant);
+    fdds::Topic* topic =
+        participant->create_topic(t, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    if (topic == nullptr) usage(("cannot create topic " + t).c_str());
+    if (subscriber->create_datareader(topic, rq, listeners.back().get()) == nullptr)
+      usage(("cannot create a reader on " + t).c_str());
+    types.push_back(type);
+    reads.push_back(std::move(read));
+  }
+
+  const auto start = Clock::now();
+  int rc = 0;
+  for (;;) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    bool all_final = true;
+    bool any_state = false;
+    for (auto& r : reads) {
+      if (!r->is_state) continue;
+      any_state = true;
+      std::lock_guard lock(r->mutex);
+      all_final = all_final && r->final_seen;
+    }
+    const auto last = Clock::time_point(Clock::duration(g_last_data.load()));
+    const bool quiet = g_last_data.load() != 0 && Clock::now() - last > std::chrono::seconds(1);
+    if (quiet && (!any_state || all_final)) break;
+    if (Clock::now() - start > std::chrono::duration<double>(timeout_s)) {
+      std::fprintf(stderr, "observer_probe: timed out after %g s\n", timeout_s);
+      rc = 1;
+      break;
+    }
+  }
+  participant->delete_contained_entities();
+  factory->delete_participant(participant);
+
+  std::printf("{\"topics\": {");
+  for (std::size_t i = 0; i < reads.size(); ++i) {
+    auto& r = *reads[i];
+    std::printf("%s\"%s\": {\"received\": %zu, \"steps\": [", i ? ", " : "", r.name.c_str(),
+                r.steps.size());
+    for (std::size_t k = 0; k < r.steps.size(); ++k)
+      std::printf("%s%llu", k ? "," : "", r.steps[k]);
+    std::printf("]}");
+  }
+  std::printf("}}\n");
+  return rc;
+}
