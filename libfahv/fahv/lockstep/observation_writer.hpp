@@ -9,12 +9,12 @@
 //     every sample, so a reader needs a history of at least 64 (or keep all)
 //     to get them all;
 //   * the monitor topic (/fahv/monitor/...): the samples at simulated times
-//     k * kMonitorPeriodS (every 10th step at the 1 ms period) and the last
+//     k * kMonitorPeriodS (every 20th step at the 1 ms period) and the last
 //     one, paced: at most kMonitorBurst per burst and bursts at least
-//     kMonitorGap apart (wall clock), so that a reader with ROS 2's default
-//     QoS (reliable, keep last 10) that takes a burst within kMonitorGap gets
-//     every sample. The reference node's look-ahead window (11 monitor
-//     samples at start) is spread over two bursts.
+//     kMonitorGap apart (wall clock), never a burst of the reference node's
+//     look-ahead window at once. A reader with ROS 2's default QoS (reliable,
+//     keep last 10) then gets every sample unless it stops taking them for
+//     longer than 10 samples last (about 40 ms at 4500 steps/s).
 // A burst goes out when a batch is full or at flush(). A feed costs nothing
 // while nobody is matched on it; observers get every sample from their match
 // on, in order (nodes started with --wait-for hold step 0 until the named
@@ -40,12 +40,12 @@ namespace fahv::lockstep {
 /// early: signal, lost peer) wait for observers to acknowledge them.
 inline constexpr std::chrono::milliseconds kLastFlushTimeout{500};
 
-/// Simulated time between two monitor samples [s] (100 Hz of simulated time).
-inline constexpr double kMonitorPeriodS = 0.01;
-/// At most this many monitor samples go out in one burst (< 10, the depth of
-/// ROS 2's default reader history) ...
-inline constexpr std::size_t kMonitorBurst = 8;
-/// ... and bursts are at least this far apart (at most 1600 samples/s).
+/// Simulated time between two monitor samples [s] (50 Hz of simulated time).
+inline constexpr double kMonitorPeriodS = 0.02;
+/// At most this many monitor samples go out in one burst (a fifth of the
+/// depth of ROS 2's default reader history, 10) ...
+inline constexpr std::size_t kMonitorBurst = 2;
+/// ... and bursts are at least this far apart (at most 400 samples/s).
 inline constexpr std::chrono::milliseconds kMonitorGap{5};
 /// Past this backlog (a loop faster than the pace) samples go out unpaced.
 inline constexpr std::size_t kMonitorBacklog = 1024;

@@ -90,7 +90,7 @@ inline constexpr TopicInfo reference_batch{
 
 // Monitor topics: every sample of simulated time k * kMonitorPeriodS of state,
 // reference and control (lockstep/observation_writer.hpp), in bursts of at
-// most 8 at least 5 ms apart, so that a reader with the ROS 2 default QoS
+// most 2 at least 5 ms apart, so that a reader with the ROS 2 default QoS
 // (reliable, keep last 10) gets each one. Same types and QoS as the per-step
 // topics.
 inline constexpr TopicInfo plant_state_monitor{

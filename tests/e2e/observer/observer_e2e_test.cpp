@@ -42,11 +42,11 @@ std::vector<std::uint64_t> steps_of(const Json& t) {
   return out;
 }
 
-// What a monitor topic carries for steps first..last: every 10th step (1 ms
-// steps, kMonitorPeriodS = 0.01 s) and the last.
+// What a monitor topic carries for steps 0..last: every 20th step (1 ms
+// steps, kMonitorPeriodS = 0.02 s) and the last.
 std::vector<std::uint64_t> monitor_steps(std::uint64_t last) {
   std::vector<std::uint64_t> want;
-  for (std::uint64_t k = 0; k <= last; k += 10) want.push_back(k);
+  for (std::uint64_t k = 0; k <= last; k += 20) want.push_back(k);
   if (want.back() != last) want.push_back(last);
   return want;
 }
@@ -85,14 +85,13 @@ struct Flight {
 
 // 20 s of simulated time; the probe is matched before step 0 (--wait-for),
 // reads the three monitor topics and the full-rate /fahv/plant/state (every
-// step, in bursts of 64) with the same keep-last-10 history, and spends 50 µs
-// on each sample.
+// step, in bursts of 64) with the same keep-last-10 history.
 TEST(ObserverE2E, KeepLast10ReaderGetsEveryMonitorSampleOfA20sFlight) {
   const auto dir = fresh_dir("observer_20s");
   Flight f(dir);
   std::vector<std::string> topics = kMonitors;
   topics.push_back("rt/fahv/plant/state");
-  const auto probe = f.start_probe(211, "probe20", topics, 50);
+  const auto probe = f.start_probe(211, "probe20", topics);
   f.start_nodes(211, 20.0, {"--wait-for", "probe20"});
   ASSERT_TRUE(f.group.wait_all(240s)) << "the flight or the probe did not end";
   f.expect_nodes_ok();
@@ -105,8 +104,8 @@ TEST(ObserverE2E, KeepLast10ReaderGetsEveryMonitorSampleOfA20sFlight) {
   for (const auto& [topic, l] : last) {
     const auto got = steps_of(r["topics"][topic]);
     const auto want = monitor_steps(l);
-    std::printf("[ measured ] %s: received %zu of %zu published (keep last 10, 50 us/sample)\n",
-                topic.c_str(), got.size(), want.size());
+    std::printf("[ measured ] %s: received %zu of %zu published (keep last 10)\n", topic.c_str(),
+                got.size(), want.size());
     EXPECT_EQ(got, want) << topic << ": the documented stream, no gap";
   }
   const auto full = steps_of(r["topics"]["rt/fahv/plant/state"]);

@@ -250,10 +250,10 @@ TEST(TransportLanes, PerStepCopyDeliversEverySampleInOrderInBursts) {
   EXPECT_FALSE(reader.try_take(extra));
 }
 
-TEST(TransportLanes, MonitorTopicCarriesEveryTenthStepAndTheLast) {
+TEST(TransportLanes, MonitorTopicCarriesEveryTwentiethStepAndTheLast) {
   Participant pub(210, "mon_pub"), sub(210, "mon_sub");
   using Feeds = ObserverFeeds<fahv_msgs::msg::PlantStateBatch>;
-  Feeds observers(pub, 0.001);  // 1 ms steps: a monitor sample every 10 steps
+  Feeds observers(pub, 0.001);  // 1 ms steps: a monitor sample every 20 steps
   Reader<PlantState> reader(sub, fahv::transport::topic::plant_state_monitor.dds_name,
                             fahv::transport::QosProfile::lookahead);
   ASSERT_TRUE(wait_for_peers("test", {observers.monitor_endpoint(), reader}, 10s));
@@ -266,7 +266,7 @@ TEST(TransportLanes, MonitorTopicCarriesEveryTenthStepAndTheLast) {
   }
   ASSERT_TRUE(observers.finish(5s));
   std::vector<std::uint64_t> want;
-  for (std::uint64_t k = 0; k < n; k += 10) want.push_back(k);
+  for (std::uint64_t k = 0; k < n; k += 20) want.push_back(k);
   want.push_back(n - 1);
   for (std::uint64_t k : want) {
     PlantState g;
@@ -275,9 +275,10 @@ TEST(TransportLanes, MonitorTopicCarriesEveryTenthStepAndTheLast) {
   }
   PlantState extra;
   EXPECT_FALSE(reader.wait_take(extra, 200ms));
-  EXPECT_EQ(fahv::lockstep::monitor_every(0.001), 10u);
-  EXPECT_EQ(fahv::lockstep::monitor_every(0.0005), 20u);
+  EXPECT_EQ(fahv::lockstep::monitor_every(0.001), 20u);
+  EXPECT_EQ(fahv::lockstep::monitor_every(0.0005), 40u);
   EXPECT_EQ(fahv::lockstep::monitor_every(0.02), 1u);
+  EXPECT_EQ(fahv::lockstep::monitor_every(0.05), 1u);
 }
 
 TEST(TransportLanes, BatchFeedSendsFullBatchesThenTheRest) {
