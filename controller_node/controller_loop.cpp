@@ -11,6 +11,7 @@
 #include "fahv/lockstep/rescue_feed.hpp"
 #include "fahv/run/controller_process.hpp"
 #include "fahv/transport/endpoint.hpp"
+#include "fahv/transport/ros_graph.hpp"
 
 namespace fahv::controller_node {
 
@@ -25,8 +26,8 @@ void fly(app::Watchdog& watchdog, const PeerGuard& guard, transport::Reader<fahv
          ReferenceWindow& references, run::ControllerProcess& controller,
          transport::Writer<fahv_msgs::msg::Control>& writer,
          ObserverFeeds<fahv_msgs::msg::ControlBatch>& observers,
-         RescueFeed<fahv_msgs::msg::PlantStateBatch>& state_rescue, std::uint64_t& expected,
-         std::uint64_t& states) {
+         RescueFeed<fahv_msgs::msg::PlantStateBatch>& state_rescue, std::uint64_t num_steps,
+         std::uint64_t& expected, std::uint64_t& states) {
   fahv_msgs::msg::PlantState received;
   for (;;) {
     watchdog.beat(expected, "answered the state of step");
@@ -46,7 +47,7 @@ void fly(app::Watchdog& watchdog, const PeerGuard& guard, transport::Reader<fahv
     }
     const auto message = to_message(u);
     writer.publish(message);
-    observers.add(message);
+    observers.add(message, x.step + 1 == num_steps);
     ++expected;
   }
 }
@@ -62,17 +63,19 @@ void run_controller_node(const NodeCommon& c) {
   // u_k to the plant on the lockstep lane; observers (ROS 2 tools) and the
   // recorder get it in batches.
   transport::Writer<fahv_msgs::msg::Control> writer(participant, transport::Lane::lockstep);
-  ObserverFeeds<fahv_msgs::msg::ControlBatch> observers(participant);
+  ObserverFeeds<fahv_msgs::msg::ControlBatch> observers(participant, cfg.loop.control_period_s);
   // The states received, for the recording should the plant die with some of
   // them unsent to the recorder.
   RescueFeed<fahv_msgs::msg::PlantStateBatch> state_rescue(participant);
   transport::Reader<fahv_msgs::msg::PlantState> state_reader(participant,
                                                              transport::Lane::lockstep);
   ReferenceWindow references(participant);  // r_k from the reference node's batch feed
+  transport::RosGraphAnnouncer graph(participant, std::string(tn::controller));  // ros2 node list
   PeerGuard guard(participant, {std::string(tn::plant), std::string(tn::reference)},
                   cfg.loop.peer_timeout_s);
   guard.wait_matched({{&writer, {std::string(tn::plant)}},
                       {&observers.batch_endpoint(), c.extra_subscribers},
+                      {&observers.monitor_endpoint(), c.observers},
                       {&state_rescue.endpoint(), c.extra_subscribers},
                       {&state_reader, {std::string(tn::plant)}},
                       {&references.endpoint(), {std::string(tn::reference)}}},
@@ -82,7 +85,7 @@ void run_controller_node(const NodeCommon& c) {
   std::uint64_t expected = 0;  // controls sent
   std::uint64_t states = 0;    // plant states received
   try {
-    fly(watchdog, guard, state_reader, references, controller, writer, observers, state_rescue, expected,
+    fly(watchdog, guard, state_reader, references, controller, writer, observers, state_rescue, cfg.loop.num_steps(), expected,
         states);
   } catch (const LockstepError& e) {
     if (e.exit_code() == app::kExitPeerLost) {

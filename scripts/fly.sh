@@ -7,12 +7,16 @@
 #                  [--domain N] [--out DIR] [--horizon S] [--no-record] [--no-plots] [--trace]
 #                  [--flight-id ID] [--namespaced] [--peers HOST[,HOST...]]
 #                  [--discovery-server ADDR[:PORT]] [--multicast] [--only NODE[,NODE...]]
+#                  [--wait-for NAME...]
 #
 # A flight is local to this host by default (loopback only, no multicast);
 # --peers / --discovery-server / --multicast reach other hosts (README
 # "Flights across hosts"). Every flight has an id (--flight-id, else one made
 # here): nodes match only peers of the same flight. --only starts a subset of
 # the nodes (the others run on another host with the same --flight-id).
+# --wait-for NAME...: the nodes hold step 0 until each named DDS participant
+# (an observer) has matched their monitor topics (/fahv/monitor/plant/state,
+# /fahv/monitor/reference, /fahv/monitor/control), so it misses nothing.
 #
 # Synthesis runs first when the gains are missing or stale (their recorded input
 # hashes differ from the vehicle and design files). A process that fails makes
@@ -26,10 +30,11 @@ build="${FAHV_BUILD_DIR:-$repo/build}"
 FAHV_EXIT_USAGE=2  # until the table is read below (fahv_config may not be built yet)
 say() { printf 'fly: %s\n' "$*"; }
 die() { printf 'fly: error: %s\n' "$*" >&2; exit "$FAHV_EXIT_USAGE"; }
-usage() { sed -n '6,9p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '6,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 case_name="" controller="" config="$repo/config/sim.yaml" domain="${ROS_DOMAIN_ID:-0}"
 out="" horizon="" record=1 plots=1 trace=0
+wait_for=()
 flight_id="" namespaced=0 peers=() discovery_server="" multicast=0 only=""
 while (($#)); do
   case "$1" in
@@ -48,6 +53,11 @@ while (($#)); do
     --discovery-server) discovery_server="${2:?--discovery-server needs ADDR[:PORT]}"; shift ;;
     --multicast) multicast=1 ;;
     --only) only="${2:?--only needs NODE[,NODE...]}"; shift ;;
+    --wait-for)
+      [[ -n "${2:-}" && "${2:0:1}" != "-" ]] || die "--wait-for needs at least one participant name"
+      while [[ -n "${2:-}" && "${2:0:1}" != "-" && "$2" != case1 && "$2" != case2 ]]; do
+        wait_for+=("$2"); shift
+      done ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument '$1'" ;;
   esac
@@ -178,6 +188,7 @@ common=(--config "$run_config" --gains "$out/gains.yaml" --domain "$domain" --ca
         --controller "$controller" "${net[@]}")
 [[ -n "$horizon" ]] && common+=(--horizon "$horizon")
 ((record)) && common+=(--with-recorder)
+((${#wait_for[@]})) && common+=(--wait-for "${wait_for[@]}")
 
 start() {  # start NAME CMD...: in the background, output to logs/NAME.log
   local name="$1"; shift
@@ -194,7 +205,8 @@ else
 fi
 t0=$(date +%s.%N)
 if ((record)) && wanted recorder_node; then
-  start recorder_node "$recorder" --domain "$domain" --out "$out/recording.mcap" "${net[@]}"
+  start recorder_node "$recorder" --domain "$domain" --out "$out/recording.mcap" --bag-metadata \
+    "${net[@]}"
 fi
 wanted reference_node && start reference_node "$build/reference_node/reference_node" "${common[@]}"
 wanted controller_node && start controller_node "$build/controller_node/controller_node" "${common[@]}"

@@ -23,6 +23,7 @@ packages=(
   gnuplot-nox zstd nodejs npm bc
   iproute2
   libopenmpi-dev openmpi-bin
+  cyclonedds-dev cyclonedds-tools
 )
 
 log() { printf 'setup: %s\n' "$*"; }

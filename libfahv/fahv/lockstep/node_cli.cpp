@@ -17,6 +17,10 @@ void add_node_options(CLI::App& app, NodeArgs& args, const std::string& default_
   app.add_flag("--with-recorder", args.with_recorder,
                "wait for recorder_node to match every topic before step 0");
   transport::add_flight_network_options(app, args.participant);
+  app.add_option("--wait-for", args.wait_for,
+                 "DDS participant names of observers that must match this node's monitor topic "
+                 "(/fahv/monitor/...) before step 0, so they miss nothing")
+      ->expected(1, -1);
 }
 
 NodeCommon load_node_common(const NodeArgs& args) {
@@ -30,6 +34,7 @@ NodeCommon load_node_common(const NodeArgs& args) {
     throw LockstepError(std::string("usage error: ") + e.what(), app::kExitUsage);
   }
   if (args.with_recorder) c.extra_subscribers.emplace_back(transport::node::recorder);
+  c.observers = args.wait_for;
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "fahv/app/watchdog.hpp"
 #include "fahv/lockstep/node_common.hpp"
@@ -18,10 +19,11 @@ struct NodeArgs {
   int domain_id = 0;
   bool with_recorder = false;
   transport::ParticipantOptions participant;
+  std::vector<std::string> wait_for;  // observer participant names (--wait-for)
 };
 
-/// The flight options (run/flight_inputs.hpp), --domain, --with-recorder and
-/// the flight and network options (transport/network_cli.hpp).
+/// The flight options (run/flight_inputs.hpp), --domain, --with-recorder,
+/// --wait-for and the flight and network options (transport/network_cli.hpp).
 void add_node_options(CLI::App& app, NodeArgs& args, const std::string& default_config);
 /// Loads everything; throws config::ConfigError naming the file and key.
 NodeCommon load_node_common(const NodeArgs& args);
