@@ -70,7 +70,8 @@ ArkodeErkIntegrator::ArkodeErkIntegrator(const model::VehicleParams& params,
   if (!m.y) throw IntegrationError("ARKODE ERKStep: N_VNew_Serial failed");
   // The classical RK4 tableau (Hairer, Norsett & Wanner, Table 1.2), no embedding.
   sunrealtype c[4] = {0.0, 0.5, 0.5, 1.0};
-  sunrealtype A[16] = {0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+  sunrealtype A[16] = {0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0,
+                       0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
   sunrealtype b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
   m.table = ARKodeButcherTable_Create(4, 4, 0, c, A, b, nullptr);
   if (!m.table) throw IntegrationError("ARKODE ERKStep: ARKodeButcherTable_Create failed");

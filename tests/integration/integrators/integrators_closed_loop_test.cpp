@@ -39,15 +39,16 @@ class IntegratorsClosedLoop : public ::testing::Test {
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
   static Track fly(sim::IntegratorKind kind, bool tight_cvode = false) {
-    RunConfig config = load_run_config(FAHV_CONFIG_DIR "/sim.yaml",
-                                       {.reference_case = "case2", .controller = {}, .horizon_s = 20.0});
+    RunConfig config =
+        load_run_config(FAHV_CONFIG_DIR "/sim.yaml",
+                        {.reference_case = "case2", .controller = {}, .horizon_s = 20.0});
     config.plant.integrator.kind = kind;
     if (tight_cvode) {
       auto& cv = config.plant.integrator.cvode;
       cv.rtol = 1e-12;
       cv.atol = model::State::Constant(1e-15);
-      cv.atol(model::kH) = 1e-10;   // ft
-      cv.atol(model::kV) = 1e-12;   // ft/s
+      cv.atol(model::kH) = 1e-10;  // ft
+      cv.atol(model::kV) = 1e-12;  // ft/s
       cv.atol(model::kEta1) = cv.atol(model::kEta2) = 1e-13;
       cv.atol(model::kEta1Dot) = cv.atol(model::kEta2Dot) = 1e-12;
       cv.max_steps = 200000;
