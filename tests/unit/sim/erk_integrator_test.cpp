@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <memory>
 
 #include "fahv/sim/arkode_erk_integrator.hpp"
 #include "fahv/sim/plant_integrator.hpp"
@@ -83,17 +85,25 @@ TEST(ErkIntegrator, ConvergesWithOrderFour) {
   EXPECT_LT(order, 4.3) << "errors " << e1 << " " << e2;
 }
 
-TEST(ErkIntegrator, RejectsZeroSubstepsAndTimeGoingBackwards) {
+// Zero sub-steps, time going backwards and a point outside the model's domain.
+void expect_rejections(
+    const std::function<std::unique_ptr<Integrator>(const VehicleParams&, int)>& make) {
   const VehicleParams p = load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml");
-  EXPECT_THROW(ErkIntegrator(p, Disturbance{}, ErkSettings{0}), IntegrationError);
-  ErkIntegrator e(p, Disturbance{}, ErkSettings{2});
+  EXPECT_THROW(make(p, 0), IntegrationError);
+  const auto e = make(p, 2);
   const Point pt = table1(p);
-  e.reset(1.0, pt.x);
-  EXPECT_THROW(e.advance(pt.u, 1.0), IntegrationError);
+  e->reset(1.0, pt.x);
+  EXPECT_THROW(e->advance(pt.u, 1.0), IntegrationError);
   State bad = pt.x;
   bad(kV) = -1.0;
-  e.reset(0.0, bad);
-  EXPECT_THROW(e.advance(pt.u, 1e-3), ModelDomainError);
+  e->reset(0.0, bad);
+  EXPECT_THROW(e->advance(pt.u, 1e-3), ModelDomainError);
+}
+
+TEST(ErkIntegrator, RejectsZeroSubstepsAndTimeGoingBackwards) {
+  expect_rejections([](const VehicleParams& p, int n) -> std::unique_ptr<Integrator> {
+    return std::make_unique<ErkIntegrator>(p, Disturbance{}, ErkSettings{n});
+  });
 }
 
 // ARKODE's ERKStep with the same tableau and step: the same method, so the two
@@ -120,16 +130,9 @@ TEST(ArkodeErkIntegrator, AgreesWithTheEigenRk4ToRounding) {
 }
 
 TEST(ArkodeErkIntegrator, RejectsZeroSubstepsTimeGoingBackwardsAndBadPoints) {
-  const VehicleParams p = load_vehicle_params(FAHV_CONFIG_DIR "/vehicle.yaml");
-  EXPECT_THROW(ArkodeErkIntegrator(p, Disturbance{}, ErkSettings{0}), IntegrationError);
-  ArkodeErkIntegrator e(p, Disturbance{}, ErkSettings{1});
-  const Point pt = table1(p);
-  e.reset(1.0, pt.x);
-  EXPECT_THROW(e.advance(pt.u, 1.0), IntegrationError);
-  State bad = pt.x;
-  bad(kV) = -1.0;
-  e.reset(0.0, bad);
-  EXPECT_THROW(e.advance(pt.u, 1e-3), ModelDomainError);
+  expect_rejections([](const VehicleParams& p, int n) -> std::unique_ptr<Integrator> {
+    return std::make_unique<ArkodeErkIntegrator>(p, Disturbance{}, ErkSettings{n});
+  });
 }
 
 TEST(ErkIntegrator, MadeByNameThroughTheInterface) {
