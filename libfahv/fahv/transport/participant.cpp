@@ -245,7 +245,8 @@ void ParticipantCore::on_discovered(const rtps::GuidPrefix_t& prefix, PeerIdenti
         note = identity.flight.empty()
                    ? "a participant that is not a fahvsim node (name '" + identity.name +
                          "', GUID prefix " + identity.guid_prefix + ") is on domain " +
-                         std::to_string(domain_id_) + "; this flight does not match it"
+                         std::to_string(domain_id_) + "; it may read this flight's observable topics but is never "
+                         "taken for a flight peer"
                    : "another flight (id " + identity.flight + ", host " + identity.host +
                          ", pid " + std::to_string(identity.pid) + ") is on domain " +
                          std::to_string(domain_id_) + "; this flight is unaffected";
@@ -311,6 +312,9 @@ dds::Topic& ParticipantCore::topic(std::string_view plain_name, std::string_view
 std::string ParticipantCore::peer_name(const rtps::GuidPrefix_t& prefix) const {
   std::lock_guard lock(peers_mutex_);
   if (auto it = peers_.find(prefix); it != peers_.end()) return it->second.name;
+  // An observer (a ROS 2 tool, a recorder of another vendor) is not a flight
+  // peer, but --wait-for names it by its DDS participant name.
+  if (auto it = identities_.find(prefix); it != identities_.end()) return it->second.name;
   return "<unknown participant " + prefix_string(prefix) + ">";
 }
 

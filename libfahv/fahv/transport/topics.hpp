@@ -40,6 +40,14 @@ inline std::string lane_topic_name(std::string_view dds_name, Lane lane) {
   return std::string(kLockstepTopicPrefix) + std::string(dds_name);
 }
 
+/// The inverse of lane_topic_name: the "rt/" name a lockstep-lane topic
+/// stands for, as messages to users name it.
+inline std::string topic_of_lane_name(std::string_view lane_name) {
+  if (!lane_name.starts_with(kLockstepTopicPrefix)) return std::string(lane_name);
+  lane_name.remove_prefix(kLockstepTopicPrefix.size());
+  return "rt/" + std::string(lane_name);
+}
+
 struct TopicInfo {
   std::string_view dds_name;   // "rt/fahv/plant/state"
   std::string_view ros_name;   // "/fahv/plant/state"

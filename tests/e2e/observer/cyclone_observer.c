@@ -6,7 +6,9 @@
  *
  * TOPIC: DDS names of per-step or monitor topics ("rt/fahv/monitor/control").
  * Ends once a PlantState with status != 0 arrived on every PlantState topic
- * read and 1 s passed without data, or after TIMEOUT_S (exit 1). Prints
+ * read and 1 s passed without data, or after TIMEOUT_S (exit 1). Discovery is
+ * loopback-only unicast (127.0.0.1, participant indices 0-31), as a flight's
+ * nodes use by default; CYCLONEDDS_URI, when set, is used instead. Prints
  *   {"topics": {"rt/...": {"received": N, "steps": [k0, k1, ...]}}}
  */
 #include <stdio.h>
@@ -45,6 +47,20 @@ int main(int argc, char** argv) {
   if (ntopics > MAX_TOPICS || depth < 1) {
     fprintf(stderr, "cyclone_observer: bad arguments\n");
     return 2;
+  }
+  if (getenv("CYCLONEDDS_URI") == NULL) {
+    static const char kLoopback[] =
+        "<CycloneDDS><Domain id=\"any\"><General><Interfaces>"
+        "<NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
+        "<AllowMulticast>false</AllowMulticast></General><Discovery>"
+        "<ParticipantIndex>auto</ParticipantIndex>"
+        "<MaxAutoParticipantIndex>31</MaxAutoParticipantIndex>"
+        "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
+    const dds_entity_t d = dds_create_domain(domain, kLoopback);
+    if (d < 0) {
+      fprintf(stderr, "cyclone_observer: dds_create_domain: %s\n", dds_strretcode(-d));
+      return 2;
+    }
   }
   dds_qos_t* pqos = dds_create_qos();
   dds_qset_entity_name(pqos, name);

@@ -61,6 +61,18 @@ TEST(TransportTopics, NameMappingOfAnyTopicAgreesWithTheTable) {
   EXPECT_EQ(ros_name_of("plain_dds_name"), "plain_dds_name");
 }
 
+TEST(TransportTopics, LockstepLaneNamesAreOffTheRosNamesAndMapBack) {
+  for (const TopicInfo& t :
+       std::vector<TopicInfo>{topic::plant_state, topic::control, topic::clock}) {
+    const std::string lane = lane_topic_name(t.dds_name, Lane::lockstep);
+    EXPECT_FALSE(lane.starts_with("rt/")) << lane;
+    EXPECT_EQ(topic_of_lane_name(lane), t.dds_name);
+    EXPECT_EQ(lane_topic_name(t.dds_name, Lane::observable), t.dds_name);
+    EXPECT_EQ(topic_of_lane_name(t.dds_name), t.dds_name);
+  }
+  EXPECT_EQ(lane_topic_name("rt/fahv/control", Lane::lockstep), "fahv_lockstep/fahv/control");
+}
+
 TEST(TransportBatches, SplitGivesEachSampleAsItsOwnWriterSerializesIt) {
   fahv_msgs::msg::PlantStateBatch batch;
   batch.count(3);

@@ -2,6 +2,7 @@
 // corrupt chunk, the reader returns the messages of every complete chunk before.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 
 #include "compression_params.hpp"
@@ -46,11 +47,28 @@ TEST_P(Recovery, TruncatedFileYieldsAPrefixOfCompleteChunks) {
     for (std::uint32_t i = 0; i < kN; ++i) w.write(c, i, i, i, payload(40, i));
   }
   const std::string full = read_all(file);
+  // Magic (8 bytes), then the Header record: opcode, uint64 length, content.
+  std::uint64_t header_length = 0;
+  std::memcpy(&header_length, full.data() + 9, sizeof header_length);
+  const std::size_t header_end = 8 + 9 + header_length;
   const auto cut_file = dir / "cut.mcap";
   std::size_t previous = 0;
   std::size_t recovered_max = 0;
   for (std::size_t cut = 8; cut <= full.size(); cut += 97) {
     write_bytes(cut_file, full.substr(0, cut));
+    if (cut < header_end) {
+      // Not even the Header is whole: nothing to recover, a clear error.
+      try {
+        const McapReader r(cut_file);
+        ADD_FAILURE() << "a file cut at " << cut << " inside its Header was read";
+      } catch (const McapError& e) {
+        EXPECT_NE(std::string(e.what()).find("no complete record after the magic bytes"),
+                  std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find(cut_file.string()), std::string::npos);
+      }
+      continue;
+    }
     const McapReader r(cut_file);
     EXPECT_EQ(r.summary().source, SummarySource::recovery) << cut;
     EXPECT_FALSE(r.summary().recovery_reason.empty());
