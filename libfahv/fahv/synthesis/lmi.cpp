@@ -23,20 +23,41 @@ extern "C" {
 namespace fahv::synthesis {
 namespace {
 
-constexpr int kN = model::kNumStates;                       // 9
-constexpr int kNt = model::kNumStates - model::kNumInputs;  // 7 = dim null(B^T)
-constexpr int kL = kNt + kN;                                // 16, Schur-form size
-constexpr int kNumP = kN * (kN + 1) / 2;                    // 45 entries of P
-constexpr int kMuVar = kNumP + 1;                           // CSDP's y index of mu (1-based)
-constexpr int kTVar = kNumP + 2;                            // ... of t
-constexpr int kNumVars = kNumP + 2;                         // 47
-using Basis = Eigen::Matrix<double, kN, kNt>;
-using LmiMatrix = Eigen::Matrix<double, kL, kL>;
+using Mat = Eigen::MatrixXd;
+
+// The sizes of the problem for n states and m inputs (9 and 2 for the paper's
+// design, 11 and 2 with the two integral states of asmc_integral).
+struct Dims {
+  int n = 0;   // states
+  int nt = 0;  // n - m = dim null(B^T)
+  int l = 0;   // nt + n, the Schur-form size
+  int num_p = 0;
+  int mu_var = 0;  // CSDP's y index of mu (1-based)
+  int t_var = 0;   // ... of t
+  int num_vars = 0;
+  Dims(int states, int inputs)
+      : n(states),
+        nt(states - inputs),
+        l(2 * states - inputs),
+        num_p(states * (states + 1) / 2),
+        mu_var(num_p + 1),
+        t_var(num_p + 2),
+        num_vars(num_p + 2) {}
+};
+
+void check_shapes(const Mat& Am, const Mat& B_bar) {
+  if (Am.rows() != Am.cols() || B_bar.rows() != Am.rows() || B_bar.cols() < 1 ||
+      B_bar.cols() >= Am.rows())
+    throw std::invalid_argument("lmi: Am must be n x n and B n x m with 0 < m < n (got " +
+                                std::to_string(Am.rows()) + "x" + std::to_string(Am.cols()) +
+                                " and " + std::to_string(B_bar.rows()) + "x" +
+                                std::to_string(B_bar.cols()) + ")");
+}
 
 // Symmetric basis matrix E for the v-th entry (0-based) of P's upper triangle.
-void p_entry(int v, int& j, int& k) {
-  for (j = 0; j < kN; ++j) {
-    const int row_len = kN - j;
+void p_entry(int n, int v, int& j, int& k) {
+  for (j = 0; j < n; ++j) {
+    const int row_len = n - j;
     if (v < row_len) {
       k = j + v;
       return;
@@ -46,14 +67,14 @@ void p_entry(int v, int& j, int& k) {
 }
 
 // The Schur-form matrix F(P, mu) (linear in P and mu).
-LmiMatrix lmi_matrix(const model::StateMatrix& Am, const Basis& Bt, const model::StateMatrix& P,
-                     double mu, double r) {
-  LmiMatrix F;
-  F.topLeftCorner<kNt, kNt>() =
-      Bt.transpose() * (Am * P + P * Am.transpose() + mu * model::StateMatrix::Identity()) * Bt;
-  F.topRightCorner<kNt, kN>() = Bt.transpose() * P;
-  F.bottomLeftCorner<kN, kNt>() = P * Bt;
-  F.bottomRightCorner<kN, kN>() = -(mu / (r * r)) * model::StateMatrix::Identity();
+Mat lmi_matrix(const Mat& Am, const Mat& Bt, const Mat& P, double mu, double r) {
+  const Eigen::Index n = Am.rows(), nt = Bt.cols();
+  Mat F(nt + n, nt + n);
+  F.topLeftCorner(nt, nt) =
+      Bt.transpose() * (Am * P + P * Am.transpose() + mu * Mat::Identity(n, n)) * Bt;
+  F.topRightCorner(nt, n) = Bt.transpose() * P;
+  F.bottomLeftCorner(n, nt) = P * Bt;
+  F.bottomRightCorner(n, n) = -(mu / (r * r)) * Mat::Identity(n, n);
   return F;
 }
 
@@ -211,33 +232,33 @@ std::mutex& csdp_mutex() {  // CSDP and the stdout redirection are process-globa
 
 }  // namespace
 
-Basis null_basis(const model::InputMatrix& B_bar) {
+Eigen::MatrixXd null_basis(const Eigen::MatrixXd& B_bar) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B_bar, Eigen::ComputeFullU);
-  return svd.matrixU().rightCols(kNt);
+  return svd.matrixU().rightCols(B_bar.rows() - B_bar.cols());
 }
 
-LmiCheck verify_lmi(const model::StateMatrix& Am, const model::InputMatrix& B_bar,
-                    const model::StateMatrix& P, double mu, double r) {
+LmiCheck verify_lmi(const Eigen::MatrixXd& Am, const Eigen::MatrixXd& B_bar,
+                    const Eigen::MatrixXd& P, double mu, double r) {
+  check_shapes(Am, B_bar);
+  if (P.rows() != Am.rows() || P.cols() != Am.rows())
+    throw std::invalid_argument("lmi: P must be n x n like Am");
+  const Eigen::Index n = Am.rows();
   LmiCheck c;
   c.mu = mu;
-  const Basis Bt = null_basis(B_bar);
-  const model::StateMatrix Ps = 0.5 * (P + P.transpose());
-  c.min_eig_P = Eigen::SelfAdjointEigenSolver<model::StateMatrix>(Ps).eigenvalues().minCoeff();
+  const Mat Bt = null_basis(B_bar);
+  const Mat Ps = 0.5 * (P + P.transpose());
+  c.min_eig_P = Eigen::SelfAdjointEigenSolver<Mat>(Ps).eigenvalues().minCoeff();
   if (mu > 0.0) {
     const double eps = 1.0 / mu;  // epsilon of Eq. 19
-    const Eigen::Matrix<double, kNt, kNt> X =
-        Bt.transpose() *
-        (Am * Ps + Ps * Am.transpose() + eps * r * r * Ps * Ps +
-         (1.0 / eps) * model::StateMatrix::Identity()) *
-        Bt;
+    const Mat X = Bt.transpose() *
+                  (Am * Ps + Ps * Am.transpose() + eps * r * r * Ps * Ps +
+                   (1.0 / eps) * Mat::Identity(n, n)) *
+                  Bt;
     c.max_eig_X =
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kNt, kNt>>(0.5 * (X + X.transpose()))
-            .eigenvalues()
-            .maxCoeff();
-    const LmiMatrix F = lmi_matrix(Am, Bt, Ps, mu, r);
-    c.max_eig_lmi = Eigen::SelfAdjointEigenSolver<LmiMatrix>(0.5 * (F + F.transpose()))
-                        .eigenvalues()
-                        .maxCoeff();
+        Eigen::SelfAdjointEigenSolver<Mat>(0.5 * (X + X.transpose())).eigenvalues().maxCoeff();
+    const Mat F = lmi_matrix(Am, Bt, Ps, mu, r);
+    c.max_eig_lmi =
+        Eigen::SelfAdjointEigenSolver<Mat>(0.5 * (F + F.transpose())).eigenvalues().maxCoeff();
   }
   std::ostringstream os;
   os.precision(6);
@@ -261,100 +282,106 @@ namespace {
 // Block 1: -F(P, mu) - t I >= 0 (16x16); block 2: P - t I >= 0 (9x9);
 // block 3 (diagonal 1x1): 1 - trace(P) - mu >= 0.
 constexpr int kNumBlocks = 3;
-constexpr int kSdpSize = kL + kN + 1;  // n of CSDP: the sum of the block sizes
 
 struct SdpProblem {
+  explicit SdpProblem(const Dims& d)
+      : dims(d), a(static_cast<std::size_t>(d.num_vars) + 1), constraints(d.num_vars) {}
+  Dims dims;
   BlockMatrixOwner C;
-  DoubleArrayOwner a{kNumVars + 1};
-  ConstraintsOwner constraints{kNumVars};
+  DoubleArrayOwner a;
+  ConstraintsOwner constraints;
+  int sdp_size() const { return dims.l + dims.n + 1; }  // n of CSDP: the sum of the block sizes
 };
 
 // Blocks 1-3 of the constraint matrix A_v of variable v (1..kNumVars: the
 // entries of P's upper triangle, then mu, then t).
-std::array<Eigen::MatrixXd, kNumBlocks> constraint_blocks(int v, const model::StateMatrix& Am,
-                                                          const Basis& Bt, double r) {
-  Eigen::MatrixXd b1 = Eigen::MatrixXd::Zero(kL, kL), b2 = Eigen::MatrixXd::Zero(kN, kN),
-                  b3 = Eigen::MatrixXd::Zero(1, 1);
-  if (v <= kNumP) {
+std::array<Mat, kNumBlocks> constraint_blocks(const Dims& d, int v, const Mat& Am, const Mat& Bt,
+                                              double r) {
+  Mat b1 = Mat::Zero(d.l, d.l), b2 = Mat::Zero(d.n, d.n), b3 = Mat::Zero(1, 1);
+  if (v <= d.num_p) {
     int j = 0, k = 0;
-    p_entry(v - 1, j, k);
-    model::StateMatrix E = model::StateMatrix::Zero();
+    p_entry(d.n, v - 1, j, k);
+    Mat E = Mat::Zero(d.n, d.n);
     E(j, k) = 1.0;
     E(k, j) = 1.0;
     b1 = -lmi_matrix(Am, Bt, E, 0.0, r);
     b2 = E;
     if (j == k) b3(0, 0) = -1.0;
-  } else if (v == kMuVar) {
-    b1 = -lmi_matrix(Am, Bt, model::StateMatrix::Zero(), 1.0, r);
+  } else if (v == d.mu_var) {
+    b1 = -lmi_matrix(Am, Bt, Mat::Zero(d.n, d.n), 1.0, r);
     b3(0, 0) = -1.0;
   } else {  // t
-    b1 = -Eigen::MatrixXd::Identity(kL, kL);
-    b2 = -Eigen::MatrixXd::Identity(kN, kN);
+    b1 = -Mat::Identity(d.l, d.l);
+    b2 = -Mat::Identity(d.n, d.n);
   }
   return {b1, b2, b3};
 }
 
-void build_problem(const model::StateMatrix& Am, const Basis& Bt, double r, SdpProblem& prob) {
+void build_problem(const Mat& Am, const Mat& Bt, double r, SdpProblem& prob) {
+  const Dims& d = prob.dims;
+  const int l = d.l, n = d.n;
   blockmatrix& C = prob.C.get();
   C.blocks = csdp_calloc<blockrec>(kNumBlocks + 1);
   C.nblocks = kNumBlocks;
   C.blocks[1].blockcategory = MATRIX;
-  C.blocks[1].blocksize = kL;
-  C.blocks[1].data.mat = csdp_calloc<double>(kL * kL);
+  C.blocks[1].blocksize = l;
+  C.blocks[1].data.mat = csdp_calloc<double>(static_cast<std::size_t>(l) * l);
   C.blocks[2].blockcategory = MATRIX;
-  C.blocks[2].blocksize = kN;
-  C.blocks[2].data.mat = csdp_calloc<double>(kN * kN);
+  C.blocks[2].blocksize = n;
+  C.blocks[2].data.mat = csdp_calloc<double>(static_cast<std::size_t>(n) * n);
   C.blocks[3].blockcategory = DIAG;
   C.blocks[3].blocksize = 1;
   C.blocks[3].data.vec = csdp_calloc<double>(2);
   C.blocks[3].data.vec[1] = -1.0;  // -C = +1 in the normalization row
 
-  prob.a.get()[kTVar] = -1.0;  // min -t
-  for (int v = 1; v <= kNumVars; ++v) {
-    const auto b = constraint_blocks(v, Am, Bt, r);
-    prob.constraints.set(v, {make_block(v, 1, kL, b[0], false), make_block(v, 2, kN, b[1], false),
+  prob.a.get()[d.t_var] = -1.0;  // min -t
+  for (int v = 1; v <= d.num_vars; ++v) {
+    const auto b = constraint_blocks(d, v, Am, Bt, r);
+    prob.constraints.set(v, {make_block(v, 1, l, b[0], false), make_block(v, 2, n, b[1], false),
                              make_block(v, 3, 1, b[2], true)});
   }
 }
 
 struct SdpResult {
   int status = -1;  // easy_sdp's return code
-  model::StateMatrix P = model::StateMatrix::Zero();
+  Mat P;
   double mu = 0.0;
   double t = 0.0;
 };
 
 SdpResult solve_problem(SdpProblem& prob) {
+  const Dims& d = prob.dims;
   BlockMatrixOwner X, Z;
   DoubleArrayOwner y;
   double pobj = 0.0, dobj = 0.0;
   SdpResult res;
+  res.P = Mat::Zero(d.n, d.n);
   {
     const std::lock_guard<std::mutex> lock(csdp_mutex());
     const StdoutSilencer quiet;
-    initsoln(kSdpSize, kNumVars, prob.C.get(), prob.a.get(), prob.constraints.get(), &X.get(),
-             y.address(), &Z.get());
-    res.status = easy_sdp(kSdpSize, kNumVars, prob.C.get(), prob.a.get(), prob.constraints.get(),
-                          0.0, &X.get(), y.address(), &Z.get(), &pobj, &dobj);
+    initsoln(prob.sdp_size(), d.num_vars, prob.C.get(), prob.a.get(), prob.constraints.get(),
+             &X.get(), y.address(), &Z.get());
+    res.status = easy_sdp(prob.sdp_size(), d.num_vars, prob.C.get(), prob.a.get(),
+                          prob.constraints.get(), 0.0, &X.get(), y.address(), &Z.get(), &pobj,
+                          &dobj);
   }
-  for (int v = 1; v <= kNumP; ++v) {
+  for (int v = 1; v <= d.num_p; ++v) {
     int j = 0, k = 0;
-    p_entry(v - 1, j, k);
+    p_entry(d.n, v - 1, j, k);
     res.P(j, k) = res.P(k, j) = y.get()[v];
   }
-  res.mu = y.get()[kMuVar];
-  res.t = y.get()[kTVar];
+  res.mu = y.get()[d.mu_var];
+  res.t = y.get()[d.t_var];
   return res;
 }
 
 // Normalizes to lambda_min(P) = 1 (homogeneity of the LMI), verifies in
 // double precision and decides feasibility.
-void verify_solution(const model::StateMatrix& Am, const model::InputMatrix& B_bar, double r,
-                     SdpResult res, LmiSolution& sol) {
+void verify_solution(const Mat& Am, const Mat& B_bar, double r, SdpResult res,
+                     LmiSolution& sol) {
   sol.csdp_status = res.status;
   sol.t = res.t;
-  const double pmin =
-      Eigen::SelfAdjointEigenSolver<model::StateMatrix>(res.P).eigenvalues().minCoeff();
+  const double pmin = Eigen::SelfAdjointEigenSolver<Mat>(res.P).eigenvalues().minCoeff();
   if (pmin > 0.0 && std::isfinite(pmin)) {
     res.P /= pmin;
     res.mu /= pmin;
@@ -368,18 +395,19 @@ void verify_solution(const model::StateMatrix& Am, const model::InputMatrix& B_b
 
 }  // namespace
 
-LmiSolution solve_lmi(const model::StateMatrix& Am, const model::InputMatrix& B_bar, double r,
+LmiSolution solve_lmi(const Eigen::MatrixXd& Am, const Eigen::MatrixXd& B_bar, double r,
                       double feasibility_tolerance) {
+  check_shapes(Am, B_bar);
   LmiSolution sol;
   sol.r = r;
   sol.t_tolerance = feasibility_tolerance * std::min(1.0, 1.0 / (r * r));
-  SdpProblem prob;
+  SdpProblem prob(Dims(static_cast<int>(Am.rows()), static_cast<int>(B_bar.cols())));
   build_problem(Am, null_basis(B_bar), r, prob);
   verify_solution(Am, B_bar, r, solve_problem(prob), sol);
   return sol;
 }
 
-MarginResult find_margin(const model::StateMatrix& Am, const model::InputMatrix& B_bar,
+MarginResult find_margin(const Eigen::MatrixXd& Am, const Eigen::MatrixXd& B_bar,
                          double initial_r, double relative_tolerance,
                          double feasibility_tolerance) {
   MarginResult m;

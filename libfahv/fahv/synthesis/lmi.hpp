@@ -4,7 +4,8 @@
 //   [ Bt^T (Am P + P Am^T + mu I) Bt    Bt^T P    ]
 //   [ P Bt                              -(mu/r^2) I ]  < 0,   P > 0,
 //
-// Bt an orthonormal basis of null(B^T). Posed with a margin:
+// Bt an orthonormal basis of null(B^T). Any n states and m < n inputs: the
+// paper's 9-state design and the 11-state integral-augmented one (asmc_integral). Posed with a margin:
 //   maximize t  s.t.  LMI <= -t I,  P >= t I,  trace(P) + mu <= 1,
 // feasible iff t > tol * min(1, 1/r^2) and the a-posteriori check passes.
 // The solution is normalized to lambda_min(P) = 1 (the LMI is homogeneous).
@@ -31,21 +32,21 @@ struct LmiSolution {
   int csdp_status = -1;  ///< easy_sdp return code (0 success, 3 partial success)
   double t = 0.0;        ///< optimal margin (before normalization)
   double t_tolerance = 0.0;
-  model::StateMatrix P_bar = model::StateMatrix::Zero();  ///< scaled, lambda_min = 1
+  Eigen::MatrixXd P_bar;  ///< scaled, lambda_min = 1 (n x n)
   double mu = 0.0;  ///< 1/epsilon, matched to the normalized P_bar
   LmiCheck check;
 };
 
-/// Orthonormal basis of null(B_bar^T) (9x7), from the SVD.
-Eigen::Matrix<double, model::kNumStates, model::kNumStates - model::kNumInputs> null_basis(
-    const model::InputMatrix& B_bar);
+/// Orthonormal basis of null(B_bar^T) (n x (n - m)), from the SVD.
+Eigen::MatrixXd null_basis(const Eigen::MatrixXd& B_bar);
 
 /// The a-posteriori verification in double precision (scaled coordinates).
-LmiCheck verify_lmi(const model::StateMatrix& Am_bar, const model::InputMatrix& B_bar,
-                    const model::StateMatrix& P_bar, double mu, double r);
+/// Throws std::invalid_argument for inconsistent shapes.
+LmiCheck verify_lmi(const Eigen::MatrixXd& Am_bar, const Eigen::MatrixXd& B_bar,
+                    const Eigen::MatrixXd& P_bar, double mu, double r);
 
 /// One SDP at r. Never throws for infeasibility (feasible = false).
-LmiSolution solve_lmi(const model::StateMatrix& Am_bar, const model::InputMatrix& B_bar, double r,
+LmiSolution solve_lmi(const Eigen::MatrixXd& Am_bar, const Eigen::MatrixXd& B_bar, double r,
                       double feasibility_tolerance);
 
 struct MarginResult {
@@ -57,7 +58,7 @@ struct MarginResult {
 
 /// Bracket and bisect (geometric) until r_hi / r_lo - 1 < relative_tolerance.
 /// Throws std::runtime_error if no feasible r is found.
-MarginResult find_margin(const model::StateMatrix& Am_bar, const model::InputMatrix& B_bar,
+MarginResult find_margin(const Eigen::MatrixXd& Am_bar, const Eigen::MatrixXd& B_bar,
                          double initial_r, double relative_tolerance, double feasibility_tolerance);
 
 }  // namespace fahv::synthesis

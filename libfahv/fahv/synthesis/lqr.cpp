@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cstddef>
 #include <sstream>
 #include <stdexcept>
@@ -21,6 +22,40 @@ void sb02od_(const char* dico, const char* jobb, const char* fact, const char* u
 }
 
 namespace fahv::synthesis {
+namespace {
+
+// ||A^T X + X A - X B K + Q||_F over the sum of the terms' norms, K = R^-1 B^T X.
+double riccati_residual_rel(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                            const Eigen::MatrixXd& Q, const Eigen::MatrixXd& X,
+                            const Eigen::MatrixXd& K) {
+  const Eigen::MatrixXd XBRB = X * B * K;
+  const Eigen::MatrixXd resid = A.transpose() * X + X * A - XBRB + Q;
+  return resid.norm() / ((A.transpose() * X).norm() + (X * A).norm() + XBRB.norm() + Q.norm());
+}
+
+// One Newton (Kleinman) step: X solves the Lyapunov equation
+//   (A - B K)^T X + X (A - B K) + K^T R K + Q = 0
+// (vectorized: (I kron Ac^T + Ac^T kron I) vec X = -vec(K^T R K + Q), n^2 unknowns).
+Eigen::MatrixXd newton_step(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                            const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
+                            const Eigen::MatrixXd& K) {
+  const Eigen::Index n = A.rows();
+  const Eigen::MatrixXd Act = (A - B * K).transpose();
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n * n, n * n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      L.block(i * n, j * n, n, n) += I(i, j) * Act;  // I kron Ac^T
+      L.block(i * n, j * n, n, n) += Act(i, j) * I;  // Ac^T kron I
+    }
+  const Eigen::MatrixXd rhs = -(K.transpose() * R * K + Q);
+  const Eigen::VectorXd v =
+      L.fullPivLu().solve(Eigen::Map<const Eigen::VectorXd>(rhs.data(), n * n));
+  const Eigen::MatrixXd X = Eigen::Map<const Eigen::MatrixXd>(v.data(), n, n);
+  return 0.5 * (X + X.transpose());
+}
+
+}  // namespace
 
 LqrResult solve_lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                     const Eigen::MatrixXd& R) {
@@ -49,10 +84,20 @@ LqrResult solve_lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Ei
   res.X = 0.5 * (x + x.transpose());
   const Eigen::LLT<Eigen::MatrixXd> rl(R);
   res.K = rl.solve(B.transpose() * res.X);
-  const Eigen::MatrixXd XBRB = res.X * B * res.K;
-  const Eigen::MatrixXd resid = A.transpose() * res.X + res.X * A - XBRB + Q;
-  res.riccati_residual_rel =
-      resid.norm() / ((A.transpose() * res.X).norm() + (res.X * A).norm() + XBRB.norm() + Q.norm());
+  res.riccati_residual_rel = riccati_residual_rel(A, B, Q, res.X, res.K);
+  // Heavy weights leave SB02OD's solution short of the residual check through
+  // conditioning alone; Newton (Kleinman) steps from it converge quadratically
+  // to the stabilizing solution, and the check below is applied unchanged.
+  for (int step = 0; step < 4 && !(res.riccati_residual_rel < 1e-10); ++step) {
+    const Eigen::MatrixXd X_next = newton_step(A, B, Q, R, res.K);
+    const Eigen::MatrixXd K_next = rl.solve(B.transpose() * X_next);
+    const double rel = riccati_residual_rel(A, B, Q, X_next, K_next);
+    if (!(rel < res.riccati_residual_rel)) break;
+    res.X = X_next;
+    res.K = K_next;
+    res.riccati_residual_rel = rel;
+    x = X_next;
+  }
   const Eigen::VectorXcd ev = (A - B * res.K).eigenvalues();
   res.max_real_eig_closed = ev.real().maxCoeff();
   std::ostringstream os;

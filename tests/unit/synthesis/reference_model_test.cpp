@@ -30,6 +30,33 @@ TEST(SynthesisReferenceModel, RiccatiResidualSmall) {
   EXPECT_LT(test::nominal().ref.lqr.riccati_residual_rel, 1e-10);
 }
 
+// Heavy weights: SB02OD alone misses the 1e-10 residual (conditioning); the
+// Newton refinement meets the unchanged check, and the result is the
+// stabilizing solution (A - B K Hurwitz, X symmetric positive definite).
+TEST(SynthesisReferenceModel, HeavyWeightsMeetTheResidualCheckAfterRefinement) {
+  const SynthesisReport& r = test::nominal();
+  for (const double factor : {1.0, 30.0, 300.0}) {
+    Eigen::VectorXd q = r.design.lqr_state_weight;
+    q(model::kH) *= factor;
+    q(model::kV) *= factor;
+    const LqrResult l = solve_lqr(r.sys.A_bar, r.sys.B_bar, q.asDiagonal().toDenseMatrix(),
+                                  r.design.lqr_input_weight.asDiagonal().toDenseMatrix());
+    EXPECT_LT(l.riccati_residual_rel, 1e-10) << factor;
+    EXPECT_LT(l.max_real_eig_closed, 0.0) << factor;
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(l.X).eigenvalues().minCoeff(), 0.0)
+        << factor;
+    // Independent residual from X alone.
+    const Eigen::MatrixXd& A = r.sys.A_bar;
+    const Eigen::MatrixXd B = r.sys.B_bar;
+    const Eigen::MatrixXd Rinv =
+        r.design.lqr_input_weight.cwiseInverse().asDiagonal().toDenseMatrix();
+    const Eigen::MatrixXd res = A.transpose() * l.X + l.X * A -
+                                l.X * B * Rinv * B.transpose() * l.X +
+                                Eigen::MatrixXd(q.asDiagonal());
+    EXPECT_LT(res.norm() / (A.transpose() * l.X).norm(), 1e-9) << factor;
+  }
+}
+
 TEST(SynthesisReferenceModel, LinearizationControllable) {
   const ControllabilityReport& c = test::nominal().ctrb;
   EXPECT_TRUE(c.stabilizable);
