@@ -90,6 +90,50 @@ std::map<std::string, std::string> read_string_map(const config::Section& parent
   return out;
 }
 
+// The asmc_integral section, indented under `asmc_integral:`.
+void put_integral(std::ostream& out, const IntegralGains& ig) {
+  std::ostringstream os;
+  put_vector(os, "integral_scale", ig.integral_scale, "of zeta: V integral ft, h integral ft*s");
+  put_matrix(os, "K", ig.K, "K (2x11), augmented LQR, Abar - Am = Bbar K");
+  put_matrix(os, "Am", ig.Am, "Am (11x11) = Abar - Bbar K, Abar = [Am 0; C 0]");
+  put_matrix(os, "P", ig.P, "P (11x11) > 0 of Theorem 1 on (Am, Bbar), physical units");
+  os << "mu: " << num(ig.mu) << "  # 1/epsilon of the LMI\n";
+  os << "r: " << num(ig.r) << "  # robustness bound used (scaled norm)\n";
+  os << "r_margin: " << num(ig.r_margin) << "  # largest feasible r (bisection)\n";
+  put_matrix(os, "S", ig.S, "S (2x11) = Bbar^T P^-1, s = S e_a");
+  put_matrix(os, "SB_inv", ig.SB_inv, "(S Bbar)^-1 (2x2)");
+  put_matrix(os, "SB_inv_S_Am", ig.SB_inv_S_Am, "(S Bbar)^-1 S Am (2x11)");
+  os << "S_norm: " << num(ig.S_norm) << "  # ||S diag(state_scale, integral_scale)||_2\n";
+  os << "q: " << num(ig.q) << "  # adaptive gain\n";
+  os << "delta: " << num(ig.delta) << "  # boundary layer\n";
+  out << "# The integral-augmented design of asmc_integral (e_a = [x - xm; integrals of V, h "
+         "errors]).\nasmc_integral:\n";
+  std::istringstream lines(os.str());
+  for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
+}
+
+IntegralGains read_integral(const config::Section& s) {
+  IntegralGains ig;
+  ig.integral_scale = read_vector<IntegralVector>(s, "integral_scale");
+  for (int i = 0; i < kNumIntegrals; ++i)
+    if (!(ig.integral_scale(i) > 0))
+      s.fail("integral_scale", num(ig.integral_scale(i)), "positive entries");
+  ig.K = read_matrix<AugSurface>(s, "K");
+  ig.Am = read_matrix<AugMatrix>(s, "Am");
+  ig.P = read_matrix<AugMatrix>(s, "P");
+  ig.mu = s.positive("mu");
+  ig.r = s.positive("r");
+  ig.r_margin = s.positive("r_margin");
+  ig.S = read_matrix<AugSurface>(s, "S");
+  ig.SB_inv = read_matrix<InputSquare>(s, "SB_inv");
+  ig.SB_inv_S_Am = read_matrix<AugSurface>(s, "SB_inv_S_Am");
+  ig.S_norm = s.positive("S_norm");
+  ig.q = s.non_negative("q");
+  ig.delta = s.positive("delta");
+  s.finish();
+  return ig;
+}
+
 }  // namespace
 
 void write_gains(const Gains& g, const std::filesystem::path& file) {
@@ -125,6 +169,7 @@ void write_gains(const Gains& g, const std::filesystem::path& file) {
   os << "S_norm: " << num(g.S_norm) << "  # ||S diag(state_scale)||_2\n";
   os << "q: " << num(g.q) << "  # adaptive gain, Eq. 25\n";
   os << "delta: " << num(g.delta) << "  # boundary layer, Remark 3\n";
+  if (g.integral) put_integral(os, *g.integral);
   const std::string text = os.str();
 
   // Atomic: write a temporary file in the same folder, flush, rename.
@@ -190,6 +235,7 @@ Gains read_gains(const std::filesystem::path& file) {
   g.S_norm = s.positive("S_norm");
   g.q = s.non_negative("q");
   g.delta = s.positive("delta");
+  if (const auto ig = s.optional_section("asmc_integral")) g.integral = read_integral(*ig);
   s.finish();
   return g;
 }

@@ -28,6 +28,50 @@ Vec read_named_positive(const config::Section& parent, const std::string& key,
   return out;
 }
 
+// lmi.r: a positive number or {fraction_of_margin: f}, f in (0, 1).
+void read_r_choice(const config::Section& s, LmiDesign& lmi) {
+  if (!s.has("r")) s.fail("r", "missing: expected a positive number or {fraction_of_margin: f}");
+  if (s.node()["r"].IsMap()) {
+    const config::Section r = s.section("r");
+    lmi.r_is_fraction = true;
+    lmi.r_fraction = r.positive("fraction_of_margin");
+    if (!(lmi.r_fraction < 1.0))
+      r.fail("fraction_of_margin", std::to_string(lmi.r_fraction), "a number in (0, 1)");
+    r.finish();
+  } else {
+    lmi.r_is_fraction = false;
+    lmi.r_value = s.positive("r");
+  }
+}
+
+IntegralDesign read_integral_design(const config::Section& s, const LmiDesign& lmi) {
+  IntegralDesign d;
+  {
+    const config::Section sc = s.section("scaling");
+    d.scale = Eigen::Vector2d(sc.positive("V_integral_ft"), sc.positive("h_integral_ft_s"));
+    sc.finish();
+  }
+  {
+    const config::Section w = s.section("lqr_weights");
+    d.lqr_weight = Eigen::Vector2d(w.positive("V_integral"), w.positive("h_integral"));
+    w.finish();
+  }
+  {
+    const config::Section l = s.section("lmi");
+    d.lmi = lmi;
+    read_r_choice(l, d.lmi);
+    l.finish();
+  }
+  {
+    const config::Section a = s.section("adaptive");
+    d.q = a.non_negative("q");
+    d.delta = a.positive("delta");
+    a.finish();
+  }
+  s.finish();
+  return d;
+}
+
 }  // namespace
 
 DesignConfig load_design_config(const std::filesystem::path& file) {
@@ -78,18 +122,7 @@ DesignConfig load_design_config(const config::Section& root) {
   }
   {  // Theorem 1 (method.md §5)
     const config::Section s = root.section("lmi");
-    if (!s.has("r")) s.fail("r", "missing: expected a positive number or {fraction_of_margin: f}");
-    if (s.node()["r"].IsMap()) {
-      const config::Section r = s.section("r");
-      d.lmi.r_is_fraction = true;
-      d.lmi.r_fraction = r.positive("fraction_of_margin");
-      if (!(d.lmi.r_fraction < 1.0))
-        r.fail("fraction_of_margin", std::to_string(d.lmi.r_fraction), "a number in (0, 1)");
-      r.finish();
-    } else {
-      d.lmi.r_is_fraction = false;
-      d.lmi.r_value = s.positive("r");
-    }
+    read_r_choice(s, d.lmi);
     const config::Section b = s.section("bisection");
     d.lmi.bisection_initial_r = b.positive("initial_r");
     d.lmi.bisection_relative_tolerance = b.positive("relative_tolerance");
@@ -106,6 +139,9 @@ DesignConfig load_design_config(const config::Section& root) {
     d.delta = s.positive("delta");
     s.finish();
   }
+  // asmc_integral (optional): the integral-augmented design.
+  if (const auto s = root.optional_section("asmc_integral"))
+    d.integral = read_integral_design(*s, d.lmi);
   root.finish();
   return d;
 }

@@ -3,7 +3,9 @@
 // robustness bound r for Theorem 1 and the adaptive-law parameters (q, delta).
 #pragma once
 
+#include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "fahv/config/yaml_reader.hpp"
@@ -35,6 +37,16 @@ struct LmiDesign {
   double feasibility_tolerance = 1e-7;         ///< t > tol * min(1, 1/r^2)
 };
 
+/// The integral-augmented design of asmc_integral (section `asmc_integral`,
+/// optional; the gains file has the section only if the design has it).
+struct IntegralDesign {
+  Eigen::Vector2d scale = Eigen::Vector2d::Ones();       ///< of zeta: V integral ft, h integral ft*s
+  Eigen::Vector2d lqr_weight = Eigen::Vector2d::Ones();  ///< diag Q of zeta (scaled coords)
+  LmiDesign lmi;  ///< r choice; bisection and tolerance from the top-level lmi section
+  double q = 1.0;
+  double delta = 0.05;
+};
+
 struct DesignConfig {
   std::filesystem::path file;
   TrimDesign trim;
@@ -45,6 +57,7 @@ struct DesignConfig {
   LmiDesign lmi;
   double q = 1.0;       ///< adaptive gain (Eq. 25)
   double delta = 0.05;  ///< boundary layer (Remark 3)
+  std::optional<IntegralDesign> integral;
 };
 
 /// Loads and validates a design file: every key required (except where

@@ -229,6 +229,20 @@ SynthesisReport run_synthesis(const SynthesisOptions& o) {
     const SurfaceChecks surface = compute_gains(rep, r);
     record_checks(rep, surface);
   });
+
+  // 6. The integral-augmented design of asmc_integral (if the design has it).
+  if (d.integral) {
+    rep.integral = stage(rep, "asmc_integral", [&] {
+      IntegralDesignResult ir = design_integral(rep.sys, rep.ref, d);
+      rep.gains.integral = ir.gains;
+      record_integral_checks(ir, rep.gains.checks);
+      rep.gains.statuses["integral_lqr"] = "SB02OD INFO=" + std::to_string(ir.lqr.info);
+      rep.gains.statuses["integral_lmi"] = "CSDP status " + std::to_string(ir.lmi.csdp_status);
+      rep.gains.statuses["integral_lmi_margin"] =
+          "bisection converged in " + std::to_string(ir.margin.sdp_solves) + " SDP solves";
+      return ir;
+    });
+  }
   rep.total_s = std::chrono::duration<double>(Clock::now() - t_start).count();
   return rep;
 }

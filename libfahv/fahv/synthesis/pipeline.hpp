@@ -14,6 +14,7 @@
 #include "fahv/gains/provenance.hpp"
 #include "fahv/model/vehicle_params.hpp"
 #include "fahv/synthesis/design_config.hpp"
+#include "fahv/synthesis/integral_design.hpp"
 #include "fahv/synthesis/linear_system.hpp"
 #include "fahv/synthesis/lmi.hpp"
 #include "fahv/synthesis/reference_model.hpp"
@@ -49,6 +50,7 @@ struct SynthesisReport {
   MarginResult margin;
   LmiSolution lmi;  ///< at the r used
   gains::Gains gains;
+  std::optional<IntegralDesignResult> integral;  ///< if the design has asmc_integral
   std::map<std::string, double> timings_s;  ///< per stage, wall seconds
   double total_s = 0.0;
 };

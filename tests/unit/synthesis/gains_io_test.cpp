@@ -55,6 +55,22 @@ TEST(SynthesisGainsIo, RoundTripBitForBit) {
   expect_bits(h.S_norm, g.S_norm, "S_norm");
   expect_bits(h.q, g.q, "q");
   expect_bits(h.delta, g.delta, "delta");
+  ASSERT_TRUE(g.integral.has_value());  // config/design.yaml has asmc_integral
+  ASSERT_TRUE(h.integral.has_value());
+  const gains::IntegralGains &gi = *g.integral, &hi = *h.integral;
+  expect_bits(hi.integral_scale, gi.integral_scale, "asmc_integral.integral_scale");
+  expect_bits(hi.K, gi.K, "asmc_integral.K");
+  expect_bits(hi.Am, gi.Am, "asmc_integral.Am");
+  expect_bits(hi.P, gi.P, "asmc_integral.P");
+  expect_bits(hi.mu, gi.mu, "asmc_integral.mu");
+  expect_bits(hi.r, gi.r, "asmc_integral.r");
+  expect_bits(hi.r_margin, gi.r_margin, "asmc_integral.r_margin");
+  expect_bits(hi.S, gi.S, "asmc_integral.S");
+  expect_bits(hi.SB_inv, gi.SB_inv, "asmc_integral.SB_inv");
+  expect_bits(hi.SB_inv_S_Am, gi.SB_inv_S_Am, "asmc_integral.SB_inv_S_Am");
+  expect_bits(hi.S_norm, gi.S_norm, "asmc_integral.S_norm");
+  expect_bits(hi.q, gi.q, "asmc_integral.q");
+  expect_bits(hi.delta, gi.delta, "asmc_integral.delta");
   // Only the final file remains (the temporary was renamed).
   int n = 0;
   for ([[maybe_unused]] const auto& f : std::filesystem::directory_iterator(dir)) ++n;
@@ -96,6 +112,11 @@ TEST(SynthesisGainsIo, ReadValidatesSchemaKeysSizesFiniteness) {
   expect_read_error("u_trim: [", "u_trim: [1, ", "u_trim");
   expect_read_error("mu: ", "mu: .nan #", "mu");
   expect_read_error("\nG:\n  - [", "\nG:\n  - [.inf, ", "G[0]");
+  // The asmc_integral section is read as strictly.
+  expect_read_error("  S_norm:", "  S_nrm:", "asmc_integral.S_norm");
+  expect_read_error("  delta:", "  delta: 1\n  extra_key:", "asmc_integral.extra_key");
+  expect_read_error("  integral_scale: [", "  integral_scale: [-1, ", "integral_scale");
+  expect_read_error("  mu: ", "  mu: .nan #", "asmc_integral.mu");
 }
 
 TEST(SynthesisGainsIo, FreshnessFollowsInputHashes) {
