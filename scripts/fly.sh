@@ -3,7 +3,7 @@
 # domain; the run folder collects the configuration used, the gains, the
 # recording, CSVs, plots and the summary.
 #
-#   scripts/fly.sh case1|case2 [--controller asmc|baseline] [--config FILE]
+#   scripts/fly.sh case1|case2 [--controller asmc|asmc_integral|baseline] [--config FILE]
 #                  [--domain N] [--out DIR] [--horizon S] [--no-record] [--no-plots] [--trace]
 #
 # Synthesis runs first when the gains are missing or stale (their recorded input

@@ -3,5 +3,5 @@
 # in registry.cpp.
 file(GLOB fahv_controller_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 fahv_add_module(control
-  SOURCES controller.cpp registry.cpp ${fahv_controller_sources}
+  SOURCES controller.cpp adaptive_law.cpp registry.cpp ${fahv_controller_sources}
   DEPS fahv::model fahv::config fahv::gains)

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "fahv/control/asmc/asmc_controller.hpp"
+#include "fahv/control/asmc_integral/asmc_integral_controller.hpp"
 #include "fahv/control/baseline/baseline_controller.hpp"
 
 namespace fahv::control {
@@ -15,6 +16,7 @@ using Factory = std::function<std::unique_ptr<Controller>()>;
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> entries = {
       {"asmc", [] { return std::make_unique<AsmcController>(); }},
+      {"asmc_integral", [] { return std::make_unique<AsmcIntegralController>(); }},
       {"baseline", [] { return std::make_unique<BaselineController>(); }},
   };
   return entries;

@@ -9,8 +9,13 @@ namespace fahv::run {
 
 FlightMetrics::FlightMetrics(const model::VehicleParams& truth,
                              const model::Disturbance& disturbance, const gains::Gains& gains,
-                             double delta, double dt)
-    : truth_(truth), disturbance_(disturbance), gains_(gains), delta_(delta), dt_(dt) {}
+                             double delta, double S_norm, double dt)
+    : truth_(truth),
+      disturbance_(disturbance),
+      gains_(gains),
+      delta_(delta),
+      S_norm_(S_norm),
+      dt_(dt) {}
 
 StepMetrics FlightMetrics::evaluate(const StateSample& xs, const ReferenceSample& rs,
                                     const ControlSample& us) const {
@@ -34,21 +39,29 @@ StepMetrics FlightMetrics::evaluate(const StateSample& xs, const ReferenceSample
   m.psi_norm = (psi.array() / g.state_scale.array()).matrix().norm();
   m.e_norm = (e.array() / g.state_scale.array()).matrix().norm();
   const double s_norm = us.s.norm();
-  m.k_dt = dt_ * g.S_norm * m.e_norm * us.rho_hat / (s_norm + delta_);
+  m.k_dt = dt_ * S_norm_ * m.e_norm * us.rho_hat / (s_norm + delta_);
   return m;
 }
 
 FlightMetrics make_flight_metrics(const RunConfig& config, const model::VehicleParams& nominal,
                                   const gains::Gains& gains) {
   double delta = gains.delta;
-  // The ASMC may override delta (controller.asmc.delta); the other laws have no
-  // switching term (rho_hat = 0), so their k dt is 0 whatever delta is.
-  const auto it = config.controller.own.find("asmc");
-  if (config.controller.name == "asmc" && it != config.controller.own.end()) {
+  double S_norm = gains.S_norm;
+  // asmc_integral switches with its own surface: ||S|| and delta of its section.
+  const bool integral = config.controller.name == "asmc_integral" && gains.integral.has_value();
+  if (integral) {
+    delta = gains.integral->delta;
+    S_norm = gains.integral->S_norm;
+  }
+  // The ASMC controllers may override delta (controller.<name>.delta); the other
+  // laws have no switching term (rho_hat = 0), so their k dt is 0 whatever delta is.
+  const auto it = config.controller.own.find(config.controller.name);
+  if ((config.controller.name == "asmc" || integral) && it != config.controller.own.end()) {
     delta = it->second.positive_or("delta", delta);
   }
   return FlightMetrics(model::apply_uncertainty(nominal, config.plant.uncertainty),
-                       config.plant.disturbance, gains, delta, config.loop.control_period_s);
+                       config.plant.disturbance, gains, delta, S_norm,
+                       config.loop.control_period_s);
 }
 
 }  // namespace fahv::run

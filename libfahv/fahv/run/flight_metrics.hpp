@@ -15,6 +15,8 @@
 // effective gain  k = ||S|| ||e_bar|| rho_hat / (||s|| + delta)  [1/s]; one
 // control period of it multiplies s by about (1 - k dt), so k dt > 2 makes the
 // sampled loop diverge. k dt is reported per step (0 for laws without rho_hat).
+// For asmc_integral, ||S|| and delta are those of its augmented surface; ||e_bar||
+// is the same 9-state norm its switching term uses.
 #pragma once
 
 #include <limits>
@@ -44,9 +46,10 @@ struct StepMetrics {
 class FlightMetrics {
  public:
   /// `truth`: the plant's parameters (nominal times the multipliers); `delta`:
-  /// the boundary layer the controller uses; `dt`: the control period, s.
+  /// the boundary layer the controller uses; `S_norm`: the scaled ||S|| of its
+  /// switching term; `dt`: the control period, s.
   FlightMetrics(const model::VehicleParams& truth, const model::Disturbance& disturbance,
-                const gains::Gains& gains, double delta, double dt);
+                const gains::Gains& gains, double delta, double S_norm, double dt);
   /// The measures of step k from x_k, the reference of step k and u_k.
   StepMetrics evaluate(const StateSample& x, const ReferenceSample& r,
                        const ControlSample& u) const;
@@ -57,7 +60,7 @@ class FlightMetrics {
   model::VehicleParams truth_;
   model::Disturbance disturbance_;
   gains::Gains gains_;
-  double delta_, dt_;
+  double delta_, S_norm_, dt_;
 };
 
 /// The metrics of a flight of `config` (its uncertainty, disturbance,

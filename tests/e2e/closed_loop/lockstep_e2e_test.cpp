@@ -21,11 +21,13 @@ run::Trace inprocess_trace(const std::filesystem::path& dir, const std::filesyst
   return run::read_trace(trace);
 }
 
-TEST(LockstepE2E, DistributedRunEqualsInProcessRunStepByStep) {
-  const auto dir = fresh_dir("equal");
+// The distributed run of `controller` equals the in-process run step by step.
+void expect_distributed_equals_inprocess(const std::string& controller, int domain) {
+  const auto dir = fresh_dir("equal_" + controller);
   const auto config = write_sim_config(dir);
-  const std::vector<std::string> extra = {"--case", "case2", "--horizon", "2"};
-  const auto run = fly_distributed(dir, config, 171, extra);
+  const std::vector<std::string> extra = {"--case", "case2", "--horizon", "2", "--controller",
+                                          controller};
+  const auto run = fly_distributed(dir, config, domain, extra);
   ASSERT_EQ(run.plant_code, 0) << run.plant_log;
   ASSERT_EQ(run.reference_code, 0) << run.reference_log;
   ASSERT_EQ(run.controller_code, 0) << run.controller_log;
@@ -44,9 +46,17 @@ TEST(LockstepE2E, DistributedRunEqualsInProcessRunStepByStep) {
       ASSERT_LE(rel, 1e-9) << d.columns[c] << " at step " << k;
     }
   }
-  RecordProperty("worst_relative_difference", std::to_string(worst));
+  ::testing::Test::RecordProperty("worst_relative_difference", std::to_string(worst));
   EXPECT_EQ(summary_string(run.summary_json, "status"), "finished");
   EXPECT_EQ(summary_value(run.summary_json, "steps"), 2000.0);
+}
+
+TEST(LockstepE2E, DistributedRunEqualsInProcessRunStepByStep) {
+  expect_distributed_equals_inprocess("asmc", 171);
+}
+
+TEST(LockstepE2E, DistributedAsmcIntegralEqualsInProcessRunStepByStep) {
+  expect_distributed_equals_inprocess("asmc_integral", 230);
 }
 
 TEST(LockstepE2E, TwoDistributedRunsRecordIdenticalValues) {

@@ -1,1 +1,1 @@
-fahv_add_gtest(test_controllers SOURCES controllers_test.cpp DEPS fahv::control LABEL unit)
+fahv_add_gtest(test_controllers SOURCES controllers_test.cpp bounded_adaptation_test.cpp DEPS fahv::control LABEL unit)

@@ -57,7 +57,7 @@ TEST(Registry, LoadsEveryControllerByName) {
     ASSERT_TRUE(c);
     EXPECT_EQ(c->name(), name);
   }
-  EXPECT_EQ(controller_names(), (std::vector<std::string>{"asmc", "baseline"}));
+  EXPECT_EQ(controller_names(), (std::vector<std::string>{"asmc", "asmc_integral", "baseline"}));
 }
 
 TEST(Registry, UnknownNameListsTheKnownOnes) {
@@ -65,7 +65,7 @@ TEST(Registry, UnknownNameListsTheKnownOnes) {
     make_controller("pid");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "unknown controller 'pid' (known: asmc, baseline)");
+    EXPECT_STREQ(e.what(), "unknown controller 'pid' (known: asmc, asmc_integral, baseline)");
   }
 }
 

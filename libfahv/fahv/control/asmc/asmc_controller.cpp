@@ -11,6 +11,9 @@ void AsmcController::configure(const gains::Gains& gains, const ControllerSettin
   if (settings.own) {
     q_ = settings.own->non_negative_or("q", q_);
     delta_ = settings.own->positive_or("delta", delta_);
+  }
+  adaptation_ = load_adaptation(settings.own, AdaptationSettings{});  // default: Eq. 25 exactly
+  if (settings.own) {
     settings.own->finish();
   }
   reset();
@@ -28,8 +31,9 @@ ControllerOutput AsmcController::compute(const ControllerInput& in) {
   out.u = settings_.saturation.apply(gains_.u_trim + mf.u_lin_dev + u_sw);
   out.s = mf.s;
   out.rho_hat = rho_hat_;
-  // Eq. 25: d(rho_hat)/dt = q ||s|| ||S|| ||e||.
-  rho_hat_ += settings_.control_period_s * q_ * s_norm * S_norm * e_norm;
+  // Eq. 25: d(rho_hat)/dt = q ||s|| ||S|| ||e|| (bounded if controller.asmc.adaptation says so).
+  rho_hat_ = adapt(rho_hat_, settings_.control_period_s * q_ * s_norm * S_norm * e_norm, e_norm,
+                   adaptation_, settings_.control_period_s);
   return out;
 }
 

@@ -6,9 +6,11 @@
 //
 // x, e, u are deviations from trim; norms are taken in the scaled coordinates of
 // the synthesis (||e|| = ||e ./ Dx||, ||S|| = gains.S_norm). rho_hat is advanced
-// by forward Euler over the control period after u_k is computed.
+// by forward Euler over the control period after u_k is computed. Optional
+// bounded adaptation (controller.asmc.adaptation, adaptive_law.hpp), off by default.
 #pragma once
 
+#include "fahv/control/adaptive_law.hpp"
 #include "fahv/control/controller.hpp"
 
 namespace fahv::control {
@@ -26,6 +28,7 @@ class AsmcController final : public Controller {
   double q_ = 0.0;
   double delta_ = 0.0;
   double rho_hat_ = 0.0;
+  AdaptationSettings adaptation_;
 };
 
 }  // namespace fahv::control

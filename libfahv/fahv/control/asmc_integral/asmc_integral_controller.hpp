@@ -1,0 +1,55 @@
+// Adaptive sliding-mode control on the tracking-error model augmented with the
+// integrals of the V and h errors (synthesis/integral_design.hpp):
+//
+//   e = x - xm,  zeta_dot = C e  (integral_of: x_minus_xm)
+//                zeta_dot = C x - r  (integral_of: x_minus_r)
+//   e_a = [e; zeta],  s = S e_a
+//   u = -M x + G r - K e_a - (S Bbar)^-1 S Am_a e_a
+//       - (S Bbar)^-1 ||S|| ||e|| rho_hat s / (||s|| + delta)
+//   d(rho_hat)/dt = q ||s|| ||S|| ||e||  (bounded adaptation, adaptive_law.hpp)
+//
+// x, e, u deviations from trim; norms in the scaled coordinates (||S|| the
+// scaled norm of the augmented S, ||e|| = ||e ./ Dx|| of the 9 plant states: the
+// mismatch psi enters the plant states only, so ||[psi; 0]|| <= r ||e|| is the
+// bound Theorem 1 needs). Any steady state has C e = 0 (x - xm) or C x = r.
+// Anti-windup (conditional integration): when controller.saturation is on and a
+// limit clips u_k, neither zeta nor rho_hat is advanced over that period.
+// zeta and rho_hat are advanced by forward Euler after u_k is computed.
+#pragma once
+
+#include "fahv/control/adaptive_law.hpp"
+#include "fahv/control/controller.hpp"
+
+namespace fahv::control {
+
+class AsmcIntegralController final : public Controller {
+ public:
+  enum class IntegralOf { x_minus_xm, x_minus_r };
+  std::string_view name() const override { return "asmc_integral"; }
+  void configure(const gains::Gains& gains, const ControllerSettings& settings) override;
+  void reset() override {
+    rho_hat_ = 0.0;
+    zeta_.setZero();
+  }
+  ControllerOutput compute(const ControllerInput& in) override;
+  const gains::IntegralVector& zeta() const { return zeta_; }
+  const AdaptationSettings& adaptation() const { return adaptation_; }
+
+  /// The adaptation asmc_integral uses when its settings do not say otherwise
+  /// (sigma-modification, sigma 0.01 1/s, rho_hat_max 4: config/sim.yaml's values).
+  static AdaptationSettings default_adaptation();
+
+ private:
+  gains::Gains gains_;
+  gains::IntegralGains ig_;
+  ControllerSettings settings_;
+  double q_ = 0.0;
+  double delta_ = 0.0;
+  IntegralOf integral_of_ = IntegralOf::x_minus_xm;
+  bool anti_windup_ = true;
+  AdaptationSettings adaptation_;
+  double rho_hat_ = 0.0;
+  gains::IntegralVector zeta_ = gains::IntegralVector::Zero();
+};
+
+}  // namespace fahv::control

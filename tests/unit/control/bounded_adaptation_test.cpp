@@ -1,0 +1,259 @@
+// Bounded adaptation (leakage, projection) of the ASMC laws, and asmc_integral:
+// its law, its integrals and the anti-windup.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+
+#include "fahv/control/adaptive_law.hpp"
+#include "fahv/control/asmc/asmc_controller.hpp"
+#include "fahv/control/asmc_integral/asmc_integral_controller.hpp"
+
+namespace fahv::control {
+namespace {
+
+using namespace fahv::model;
+using Leakage = AdaptationSettings::Leakage;
+
+// Synthetic but consistent gains (random A, B, M; P = I), with an integral
+// section built the same way: Abar = [Am 0; C 0], Am_a = Abar - Bbar K, S = Bbar^T.
+gains::Gains test_gains() {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  gains::Gains g;
+  g.x_trim = State::Zero();
+  g.x_trim(kH) = 85000;
+  g.x_trim(kV) = 7700;
+  g.u_trim = Input(0.27, 0.21);
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j) g.A(i, j) = 0.1 * n(rng);
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 2; ++j) g.B(i, j) = n(rng);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 9; ++j) g.M(i, j) = 0.2 * n(rng);
+  g.C = output_matrix();
+  g.G << 1.0, 0.1, -0.2, 0.5;
+  g.Am = g.A - g.B * g.M;
+  g.Bm = g.B * g.G;
+  g.P = StateMatrix::Identity();
+  g.S = g.B.transpose();
+  g.SB_inv = (g.S * g.B).inverse();
+  g.SB_inv_S_Am = g.SB_inv * g.S * g.Am;
+  g.state_scale = State::Constant(2.0);
+  g.S_norm = (g.S * g.state_scale.asDiagonal()).operatorNorm();
+  g.q = 3.0;
+  g.delta = 0.05;
+  gains::IntegralGains ig;
+  ig.integral_scale = gains::IntegralVector(20.0, 40.0);
+  gains::AugMatrix Abar = gains::AugMatrix::Zero();
+  Abar.topLeftCorner<9, 9>() = g.Am;
+  Abar.bottomLeftCorner<2, 9>() = g.C;
+  gains::AugInputMatrix Bbar = gains::AugInputMatrix::Zero();
+  Bbar.topRows<9>() = g.B;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 11; ++j) ig.K(i, j) = 0.1 * n(rng);
+  ig.Am = Abar - Bbar * ig.K;
+  ig.P = gains::AugMatrix::Identity();
+  ig.S = Bbar.transpose();
+  ig.SB_inv = (ig.S * Bbar).inverse();
+  ig.SB_inv_S_Am = ig.SB_inv * ig.S * ig.Am;
+  gains::AugVector scale;
+  scale << g.state_scale, ig.integral_scale;
+  ig.S_norm = (ig.S * scale.asDiagonal()).operatorNorm();
+  ig.q = 5.0;
+  ig.delta = 0.1;
+  ig.mu = ig.r = ig.r_margin = 1.0;
+  g.integral = ig;
+  return g;
+}
+
+ControllerInput test_input(const gains::Gains& g) {
+  ControllerInput in;
+  in.x = g.x_trim;
+  in.x(kV) += 10.0;
+  in.x(kH) -= 25.0;
+  in.x(kAlpha) += 0.01;
+  in.xm = in.x;
+  in.xm(kV) -= 0.5;
+  in.xm(kH) += 3.0;
+  in.r = Vector2(g.x_trim(kV) + 12.0, g.x_trim(kH) + 30.0);
+  return in;
+}
+
+ControllerSettings settings_with(const std::string& own_yaml) {
+  ControllerSettings s;
+  s.control_period_s = 1e-3;
+  if (!own_yaml.empty()) s.own = config::Section::from_string(own_yaml, "sim.yaml");
+  return s;
+}
+
+TEST(AdaptiveLaw, NoLeakageNoProjectionIsEq25Exactly) {
+  const AdaptationSettings none;
+  EXPECT_FALSE(none.bounded());
+  EXPECT_EQ(adapt(0.3, 1.25e-4, 2.0, none, 1e-3), 0.3 + 1.25e-4);
+  EXPECT_EQ(adapt(5.0, 1.0, 2.0, none, 1e-3), 6.0);  // unbounded
+}
+
+TEST(AdaptiveLaw, SigmaModificationSettlesWhereGrowthEqualsLeakage) {
+  AdaptationSettings a;
+  a.leakage = Leakage::sigma;
+  a.sigma_1_s = 0.5;
+  const double dt = 1e-3, growth = 0.2;  // q ||s|| ||S|| ||e||, 1/s
+  double rho = 0.0;
+  for (int k = 0; k < 40000; ++k) rho = adapt(rho, dt * growth, 3.0, a, dt);  // 40 s = 20 / sigma
+  EXPECT_NEAR(rho, growth / a.sigma_1_s, 1e-6);
+  // Without growth it decays as exp(-sigma t).
+  double decay = 1.0;
+  for (int k = 0; k < 2000; ++k) decay = adapt(decay, 0.0, 3.0, a, dt);
+  EXPECT_NEAR(decay, std::exp(-a.sigma_1_s * 2.0), 1e-3);
+}
+
+TEST(AdaptiveLaw, EModificationLeaksInProportionToTheError) {
+  AdaptationSettings a;
+  a.leakage = Leakage::e_modification;
+  a.sigma_1_s = 0.5;
+  const double dt = 1e-3, growth = 0.2, e_norm = 4.0;
+  double rho = 0.0;
+  for (int k = 0; k < 20000; ++k) rho = adapt(rho, dt * growth, e_norm, a, dt);
+  EXPECT_NEAR(rho, growth / (a.sigma_1_s * e_norm), 1e-6);
+  EXPECT_EQ(adapt(0.7, 0.0, 0.0, a, dt), 0.7);  // no error, no leakage
+}
+
+TEST(AdaptiveLaw, ProjectionKeepsRhoHatInZeroToMax) {
+  AdaptationSettings a;
+  a.rho_hat_max = 0.25;
+  EXPECT_TRUE(a.bounded());
+  double rho = 0.0;
+  for (int k = 0; k < 1000; ++k) rho = adapt(rho, 1e-3, 1.0, a, 1e-3);
+  EXPECT_EQ(rho, 0.25);
+  a.leakage = Leakage::e_modification;
+  a.sigma_1_s = 1e4;  // one huge leakage step would overshoot below zero
+  EXPECT_EQ(adapt(0.1, 0.0, 1.0, a, 1e-3), 0.0);
+}
+
+TEST(AdaptiveLaw, SettingsAreReadStrictly) {
+  const auto read = [](const std::string& text) {
+    return load_adaptation(config::Section::from_string(text, "sim.yaml"), AdaptationSettings{});
+  };
+  const auto a = read("adaptation: {leakage: e, sigma_1_s: 0.2, rho_hat_max: 3}\n");
+  EXPECT_EQ(a.leakage, Leakage::e_modification);
+  EXPECT_EQ(a.sigma_1_s, 0.2);
+  EXPECT_EQ(a.rho_hat_max, 3.0);
+  EXPECT_FALSE(read("q: 1\n").bounded());  // no adaptation section: the defaults
+  try {
+    read("adaptation: {leakage: sigma}\n");
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("adaptation.sigma_1_s"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read("adaptation: {leakage: exp, sigma_1_s: 1}\n"), config::ConfigError);
+  EXPECT_THROW(read("adaptation: {rho_hat_max: -1}\n"), config::ConfigError);
+  EXPECT_THROW(read("adaptation: {rho_max: 1}\n"), config::ConfigError);
+}
+
+TEST(Asmc, BoundedAdaptationCapsRhoHatAndDefaultsToThePapersLaw) {
+  const auto g = test_gains();
+  const auto in = test_input(g);
+  AsmcController paper, bounded;
+  paper.configure(g, settings_with(""));
+  bounded.configure(g, settings_with("q: 1.0e6\nadaptation: {rho_hat_max: 1.0e-3}\n"));
+  double rho_paper = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    rho_paper = paper.compute(in).rho_hat;
+    EXPECT_LE(bounded.compute(in).rho_hat, 1.0e-3);
+  }
+  EXPECT_EQ(bounded.compute(in).rho_hat, 1.0e-3);
+  // The default law: rho_hat grows linearly for a constant error (Eq. 25).
+  const double e_norm = ((in.x - in.xm).array() / g.state_scale.array()).matrix().norm();
+  const double step = 1e-3 * g.q * (g.S * (in.x - in.xm)).norm() * g.S_norm * e_norm;
+  EXPECT_NEAR(rho_paper, 99 * step, 1e-12 * 99 * step);
+}
+
+TEST(AsmcIntegral, LawOnTheAugmentedErrorAndItsIntegrals) {
+  const auto g = test_gains();
+  const auto& ig = *g.integral;
+  const auto in = test_input(g);
+  AsmcIntegralController c;
+  c.configure(g, settings_with("adaptation: {leakage: none}\n"));
+  const auto o0 = c.compute(in);
+  const State e = in.x - in.xm;
+  gains::AugVector ea;
+  ea << e, Eigen::Vector2d::Zero();
+  EXPECT_EQ(o0.rho_hat, 0.0);
+  EXPECT_TRUE(o0.s.isApprox(ig.S * ea, 1e-14));
+  const Input expected = g.u_trim - g.M * (in.x - g.x_trim) +
+                         g.G * (in.r - Vector2(g.x_trim(kV), g.x_trim(kH))) - ig.K * ea -
+                         ig.SB_inv_S_Am * ea;
+  EXPECT_TRUE(o0.u.isApprox(expected, 1e-12));
+  EXPECT_TRUE(c.zeta().isApprox(1e-3 * Vector2(e(kV), e(kH)), 1e-14));  // zeta_dot = C e
+  // Second step: s includes zeta; rho_hat > 0 switches against s.
+  const auto o1 = c.compute(in);
+  ea.tail<2>() = 1e-3 * Vector2(e(kV), e(kH));
+  EXPECT_TRUE(o1.s.isApprox(ig.S * ea, 1e-14));
+  EXPECT_GT(o1.rho_hat, 0.0);
+  c.reset();
+  EXPECT_TRUE(c.zeta().isZero());
+  // integral_of: x_minus_r integrates C x - r instead.
+  AsmcIntegralController cr;
+  cr.configure(g, settings_with("integral_of: x_minus_r\n"));
+  cr.compute(in);
+  const Vector2 y(in.x(kV), in.x(kH));
+  EXPECT_TRUE(cr.zeta().isApprox(1e-3 * (y - in.r), 1e-14));
+}
+
+TEST(AsmcIntegral, DefaultAdaptationIsBoundedAndSettingsAreStrict) {
+  const auto g = test_gains();
+  AsmcIntegralController c;
+  c.configure(g, settings_with(""));
+  EXPECT_TRUE(c.adaptation().bounded());
+  EXPECT_THROW(c.configure(g, settings_with("integral_of: x\n")), config::ConfigError);
+  EXPECT_THROW(c.configure(g, settings_with("antiwindup: true\n")), config::ConfigError);
+  gains::Gains no_section = g;
+  no_section.integral.reset();
+  try {
+    c.configure(no_section, settings_with(""));
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no asmc_integral section"), std::string::npos);
+  }
+}
+
+TEST(AsmcIntegral, AntiWindupStopsIntegratingWhileALimitClips) {
+  const auto g = test_gains();
+  const auto in = test_input(g);
+  ControllerSettings s = settings_with("");
+  AsmcIntegralController probe;
+  probe.configure(g, s);
+  const Input u0 = probe.compute(in).u;  // the first u, unsaturated
+  s.saturation.enabled = true;
+  s.saturation.Phi_min = u0(kPhi) - 1.0;
+  s.saturation.Phi_max = u0(kPhi) + 1.0;
+  s.saturation.delta_e_min_rad = u0(kDeltaE) - 1.0;
+  s.saturation.delta_e_max_rad = u0(kDeltaE) + 1.0;
+  AsmcIntegralController free_run;
+  free_run.configure(g, s);
+  const Input u_free = free_run.compute(in).u;
+  EXPECT_EQ(u_free, u0);
+  ASSERT_FALSE(free_run.zeta().isZero());  // no limit reached: integrates
+  // A limit just inside the unsaturated Phi clips every step.
+  s.saturation.Phi_max = u_free(kPhi) - 1e-3;
+  AsmcIntegralController held;
+  held.configure(g, s);
+  for (int k = 0; k < 50; ++k) {
+    const auto o = held.compute(in);
+    EXPECT_EQ(o.u(kPhi), s.saturation.Phi_max);
+    EXPECT_EQ(o.rho_hat, 0.0);
+  }
+  EXPECT_TRUE(held.zeta().isZero());
+  // The same with anti_windup: false winds up.
+  ControllerSettings off = s;
+  off.own = config::Section::from_string("anti_windup: false\n", "sim.yaml");
+  AsmcIntegralController wound;
+  wound.configure(g, off);
+  for (int k = 0; k < 50; ++k) wound.compute(in);
+  EXPECT_NEAR(wound.zeta()(0), 50 * 1e-3 * (in.x(kV) - in.xm(kV)), 1e-12);
+}
+
+}  // namespace
+}  // namespace fahv::control
