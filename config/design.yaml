@@ -39,13 +39,14 @@ scaling:
     delta_e: 0.1      # rad
 
 # LQR of the reference model Am = A - B M (method.md §4): diagonal weights of
-# the scaled state and input, all positive. Closed-loop study: h 3e4 (physical
-# 0.12 /ft^2) and V 250 (10 /(ft/s)^2) give the rigid poles of Am at
-# -1.08 +- 1.52i, -2.19 +- 0.35i, -15.1 1/s, so xm lags the prefiltered Case II
-# command by <= 0.4 ft/s and <= 154 ft (the shipped 1/1 lagged by hundreds of ft/s).
-# Much larger ratios fail the LQR's Riccati-residual check (1e-10).
+# the scaled state and input, all positive. Closed-loop study §7: h 3e7 (physical
+# 120 /ft^2) and V 2.5e5 (1e4 /(ft/s)^2) give the rigid poles of Am at
+# -4.73 +- 5.41i, -3.24 +- 0.22i and -476 1/s; the lag max |xm - r| in h on the
+# prefiltered Case II command falls from about 150 ft (h 3e4, V 250) to about 75 ft.
+# SB02OD alone misses the Riccati-residual check (1e-10) above ratios of about
+# 1e5; Newton refinement (lqr.cpp) meets it unchanged.
 lqr:
-  state_weights: {h: 3.0e4, V: 250.0, alpha: 0.01, theta: 0.01, Q: 0.01, eta1: 0.01, eta1_dot: 0.01, eta2: 0.01, eta2_dot: 0.01}
+  state_weights: {h: 3.0e7, V: 2.5e5, alpha: 0.01, theta: 0.01, Q: 0.01, eta1: 0.01, eta1_dot: 0.01, eta2: 0.01, eta2_dot: 0.01}
   input_weights: {Phi: 1.0, delta_e: 1.0}
 
 # Theorem 1 (method.md §5). r is the bound ||psi|| <= r ||e|| (scaled norm):
@@ -67,3 +68,23 @@ lmi:
 adaptive:
   q: 0.001      # adaptive gain of d(rho_hat)/dt = q ||s|| ||S|| ||e||
   delta: 10.0   # boundary layer of s/(||s|| + delta)
+
+# asmc_integral (optional section; the gains file gets its asmc_integral section
+# only if this one is present): the same design on the tracking-error model
+# augmented with zeta = integral of the [V, h] errors, e_a = [x - xm; zeta]
+# (11 states). The LQR on (Abar, Bbar) = ([Am 0; C 0], [B; 0]) uses lqr's weights
+# for the 9 plant states and these for zeta; Theorem 1's LMI on (Am_a, Bbar) uses
+# lmi's bisection and tolerance with its own choice of r.
+asmc_integral:
+  scaling:                 # zeta_bar = zeta ./ scale (the scaled norms and the LMI)
+    V_integral_ft: 5.0     # ft (= ft/s * s): the V scale times 1 s
+    h_integral_ft_s: 500.0 # ft*s: the h scale times 1 s
+  lqr_weights: {V_integral: 1.0, h_integral: 1.0}  # diag Q of zeta_bar
+  lmi:
+    r: {fraction_of_margin: 0.5}
+  # Closed-loop study §7: with the faster reference model and sim.yaml's
+  # controller.asmc_integral settings, max |h - h_ref| is 39 ft (Case II) and
+  # 38 ft (Case I) nominal and <= 88 ft over the box; k dt <= 0.5.
+  adaptive:
+    q: 1.0        # adaptive gain
+    delta: 1.0    # boundary layer

@@ -73,11 +73,19 @@ reference:
   substeps: 0                # RK4 sub-steps per period; 0 = chosen from the fastest eig(Am)
 
 controller:
-  name: asmc                 # asmc | baseline (registered in libfahv/fahv/control/registry.cpp)
+  name: asmc                 # asmc | asmc_integral | baseline (libfahv/fahv/control/registry.cpp)
   saturation:                # optional input limits (absolute)
     enabled: false
     Phi_min: 0.0             # -
     Phi_max: 1.5             # -
     delta_e_min_deg: -30.0   # deg
     delta_e_max_deg: 30.0    # deg
-  asmc: {}                   # optional overrides of the gains file: q (-), delta (-)
+  # Optional sections per controller. q (-), delta (-) override the gains file;
+  # adaptation bounds Eq. 25 (adaptive_law.hpp): leakage none | sigma (sigma-mod.,
+  # -sigma rho_hat) | e (e-mod., -sigma ||e|| rho_hat), sigma_1_s (1/s), and
+  # rho_hat_max (-, projection; absent: none). asmc: the paper's law unless set.
+  asmc: {}
+  asmc_integral:
+    integral_of: x_minus_r   # x_minus_r (zeta_dot = C x - r) | x_minus_xm (C (x - xm))
+    anti_windup: true        # with saturation on: no integration while a limit clips u
+    adaptation: {leakage: sigma, sigma_1_s: 0.01, rho_hat_max: 4.0}

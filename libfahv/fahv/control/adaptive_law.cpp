@@ -19,8 +19,9 @@ AdaptationSettings load_adaptation(const std::optional<config::Section>& own,
   }
   a.sigma_1_s = s->non_negative_or("sigma_1_s", a.sigma_1_s);
   if (a.leakage != AdaptationSettings::Leakage::none && !(a.sigma_1_s > 0.0))
-    s->fail("sigma_1_s", std::to_string(a.sigma_1_s), "a positive leakage rate (1/s) with leakage "
-                                                      "sigma or e");
+    s->fail("sigma_1_s", std::to_string(a.sigma_1_s),
+            "a positive leakage rate (1/s) with leakage "
+            "sigma or e");
   if (s->has("rho_hat_max")) a.rho_hat_max = s->positive("rho_hat_max");  // absent: no projection
   s->finish();
   return a;

@@ -24,7 +24,7 @@ namespace fahv::control {
 struct AdaptationSettings {
   enum class Leakage { none, sigma, e_modification };
   Leakage leakage = Leakage::none;
-  double sigma_1_s = 0.0;                                         ///< leakage rate, 1/s
+  double sigma_1_s = 0.0;                                        ///< leakage rate, 1/s
   double rho_hat_max = std::numeric_limits<double>::infinity();  ///< projection bound, -
   bool bounded() const {
     return leakage != Leakage::none || rho_hat_max < std::numeric_limits<double>::infinity();

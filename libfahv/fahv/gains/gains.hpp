@@ -28,7 +28,7 @@ using InputSquare = Eigen::Matrix<double, model::kNumInputs, model::kNumInputs>;
 // an LQR on (Abar, Bbar) gives K (Am_a = Abar - Bbar K, Hurwitz), Theorem 1 on
 // (Am_a, Bbar) gives P and the surface s = S e_a. Deviation units as above;
 // zeta in ft (V integral, ft/s * s) and ft*s (h integral).
-inline constexpr int kNumIntegrals = 2;  ///< V, h
+inline constexpr int kNumIntegrals = 2;                                  ///< V, h
 inline constexpr int kNumAugStates = model::kNumStates + kNumIntegrals;  // 11
 using AugVector = Eigen::Matrix<double, kNumAugStates, 1>;
 using AugMatrix = Eigen::Matrix<double, kNumAugStates, kNumAugStates>;
@@ -38,18 +38,18 @@ using IntegralVector = Eigen::Matrix<double, kNumIntegrals, 1>;
 
 struct IntegralGains {
   IntegralVector integral_scale = IntegralVector::Ones();  ///< of zeta: V ft, h ft*s
-  AugSurface K = AugSurface::Zero();       ///< augmented LQR gain, Abar - Am_a = Bbar K
-  AugMatrix Am = AugMatrix::Zero();        ///< Am_a = Abar - Bbar K, Hurwitz
-  AugMatrix P = AugMatrix::Zero();         ///< P > 0 of Theorem 1, physical units
-  double mu = 0.0;                         ///< 1/epsilon of the LMI
-  double r = 0.0;                          ///< robustness bound used for P
-  double r_margin = 0.0;                   ///< largest feasible r (bisection)
-  AugSurface S = AugSurface::Zero();       ///< S = Bbar^T P^-1, s = S e_a
-  InputSquare SB_inv = InputSquare::Zero();           ///< (S Bbar)^-1
-  AugSurface SB_inv_S_Am = AugSurface::Zero();        ///< (S Bbar)^-1 S Am_a
-  double S_norm = 0.0;  ///< ||S diag(state_scale, integral_scale)||_2
-  double q = 0.0;       ///< adaptive gain
-  double delta = 0.0;   ///< boundary layer
+  AugSurface K = AugSurface::Zero();            ///< augmented LQR gain, Abar - Am_a = Bbar K
+  AugMatrix Am = AugMatrix::Zero();             ///< Am_a = Abar - Bbar K, Hurwitz
+  AugMatrix P = AugMatrix::Zero();              ///< P > 0 of Theorem 1, physical units
+  double mu = 0.0;                              ///< 1/epsilon of the LMI
+  double r = 0.0;                               ///< robustness bound used for P
+  double r_margin = 0.0;                        ///< largest feasible r (bisection)
+  AugSurface S = AugSurface::Zero();            ///< S = Bbar^T P^-1, s = S e_a
+  InputSquare SB_inv = InputSquare::Zero();     ///< (S Bbar)^-1
+  AugSurface SB_inv_S_Am = AugSurface::Zero();  ///< (S Bbar)^-1 S Am_a
+  double S_norm = 0.0;                          ///< ||S diag(state_scale, integral_scale)||_2
+  double q = 0.0;                               ///< adaptive gain
+  double delta = 0.0;                           ///< boundary layer
 };
 
 struct Gains {

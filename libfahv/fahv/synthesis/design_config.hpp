@@ -40,7 +40,7 @@ struct LmiDesign {
 /// The integral-augmented design of asmc_integral (section `asmc_integral`,
 /// optional; the gains file has the section only if the design has it).
 struct IntegralDesign {
-  Eigen::Vector2d scale = Eigen::Vector2d::Ones();       ///< of zeta: V integral ft, h integral ft*s
+  Eigen::Vector2d scale = Eigen::Vector2d::Ones();  ///< of zeta: V integral ft, h integral ft*s
   Eigen::Vector2d lqr_weight = Eigen::Vector2d::Ones();  ///< diag Q of zeta (scaled coords)
   LmiDesign lmi;  ///< r choice; bisection and tolerance from the top-level lmi section
   double q = 1.0;

@@ -65,8 +65,9 @@ IntegralDesignResult design_integral(const LinearSystem& sys, const ReferenceMod
   res.lmi = solve_lmi(Am_s, B_sur, r, d.lmi.feasibility_tolerance);
   if (!res.lmi.feasible) {
     std::ostringstream os;
-    os << "the augmented Theorem 1 LMI is infeasible at r = " << r << " (certified margin r* = "
-       << res.margin.r_margin << "); CSDP status " << res.lmi.csdp_status << ", t = " << res.lmi.t
+    os << "the augmented Theorem 1 LMI is infeasible at r = " << r
+       << " (certified margin r* = " << res.margin.r_margin << "); CSDP status "
+       << res.lmi.csdp_status << ", t = " << res.lmi.t
        << (res.lmi.check.passed ? "" : "; verification: " + res.lmi.check.diagnostic)
        << ". No gains file written.";
     throw std::runtime_error(os.str());

@@ -24,19 +24,19 @@
 namespace fahv::synthesis {
 
 struct IntegralDesignResult {
-  gains::AugMatrix Abar = gains::AugMatrix::Zero();           ///< [Am 0; C 0], physical
+  gains::AugMatrix Abar = gains::AugMatrix::Zero();            ///< [Am 0; C 0], physical
   gains::AugInputMatrix Bbar = gains::AugInputMatrix::Zero();  ///< [B; 0], physical
   gains::AugVector scale = gains::AugVector::Ones();           ///< [Dx; zeta scale]
   LqrResult lqr;                                               ///< scaled coordinates
   Eigen::VectorXcd eig_Am;                                     ///< of Am_a, 1/s
   double max_real_eig_Am = 0.0;
-  double matching_rel = 0.0;   ///< ||Abar - Am_a - Bbar K||_F / ||Abar||_F
-  double identity_rel = 0.0;   ///< ||K + (S Bbar)^-1 S Am_a - (S Bbar)^-1 S Abar|| / ||.||
-  Eigen::VectorXcd eig_sliding;        ///< the 9 poles of the sliding dynamics on s = 0, 1/s
-  double max_real_eig_sliding = 0.0;   ///< 1/s
+  double matching_rel = 0.0;          ///< ||Abar - Am_a - Bbar K||_F / ||Abar||_F
+  double identity_rel = 0.0;          ///< ||K + (S Bbar)^-1 S Am_a - (S Bbar)^-1 S Abar|| / ||.||
+  Eigen::VectorXcd eig_sliding;       ///< the 9 poles of the sliding dynamics on s = 0, 1/s
+  double max_real_eig_sliding = 0.0;  ///< 1/s
   MarginResult margin;
-  LmiSolution lmi;      ///< at the r used
-  LmiCheck recheck;     ///< verify_lmi on the written P, mu (scaled back from physical)
+  LmiSolution lmi;   ///< at the r used
+  LmiCheck recheck;  ///< verify_lmi on the written P, mu (scaled back from physical)
   double sb_rcond = 0.0;
   double p_min_phys = 0.0;
   gains::IntegralGains gains;

@@ -361,9 +361,9 @@ SdpResult solve_problem(SdpProblem& prob) {
     const StdoutSilencer quiet;
     initsoln(prob.sdp_size(), d.num_vars, prob.C.get(), prob.a.get(), prob.constraints.get(),
              &X.get(), y.address(), &Z.get());
-    res.status = easy_sdp(prob.sdp_size(), d.num_vars, prob.C.get(), prob.a.get(),
-                          prob.constraints.get(), 0.0, &X.get(), y.address(), &Z.get(), &pobj,
-                          &dobj);
+    res.status =
+        easy_sdp(prob.sdp_size(), d.num_vars, prob.C.get(), prob.a.get(), prob.constraints.get(),
+                 0.0, &X.get(), y.address(), &Z.get(), &pobj, &dobj);
   }
   for (int v = 1; v <= d.num_p; ++v) {
     int j = 0, k = 0;
@@ -377,8 +377,7 @@ SdpResult solve_problem(SdpProblem& prob) {
 
 // Normalizes to lambda_min(P) = 1 (homogeneity of the LMI), verifies in
 // double precision and decides feasibility.
-void verify_solution(const Mat& Am, const Mat& B_bar, double r, SdpResult res,
-                     LmiSolution& sol) {
+void verify_solution(const Mat& Am, const Mat& B_bar, double r, SdpResult res, LmiSolution& sol) {
   sol.csdp_status = res.status;
   sol.t = res.t;
   const double pmin = Eigen::SelfAdjointEigenSolver<Mat>(res.P).eigenvalues().minCoeff();
@@ -407,9 +406,8 @@ LmiSolution solve_lmi(const Eigen::MatrixXd& Am, const Eigen::MatrixXd& B_bar, d
   return sol;
 }
 
-MarginResult find_margin(const Eigen::MatrixXd& Am, const Eigen::MatrixXd& B_bar,
-                         double initial_r, double relative_tolerance,
-                         double feasibility_tolerance) {
+MarginResult find_margin(const Eigen::MatrixXd& Am, const Eigen::MatrixXd& B_bar, double initial_r,
+                         double relative_tolerance, double feasibility_tolerance) {
   MarginResult m;
   auto solve = [&](double r) {
     ++m.sdp_solves;

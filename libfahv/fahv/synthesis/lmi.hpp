@@ -5,7 +5,7 @@
 //   [ P Bt                              -(mu/r^2) I ]  < 0,   P > 0,
 //
 // Bt an orthonormal basis of null(B^T). Any n states and m < n inputs: the
-// paper's 9-state design and the 11-state integral-augmented one (asmc_integral). Posed with a margin:
+// paper's 9-state design and the 11-state one of asmc_integral. Posed with a margin:
 //   maximize t  s.t.  LMI <= -t I,  P >= t I,  trace(P) + mu <= 1,
 // feasible iff t > tol * min(1, 1/r^2) and the a-posteriori check passes.
 // The solution is normalized to lambda_min(P) = 1 (the LMI is homogeneous).
@@ -33,7 +33,7 @@ struct LmiSolution {
   double t = 0.0;        ///< optimal margin (before normalization)
   double t_tolerance = 0.0;
   Eigen::MatrixXd P_bar;  ///< scaled, lambda_min = 1 (n x n)
-  double mu = 0.0;  ///< 1/epsilon, matched to the normalized P_bar
+  double mu = 0.0;        ///< 1/epsilon, matched to the normalized P_bar
   LmiCheck check;
 };
 

@@ -51,7 +51,7 @@ struct SynthesisReport {
   LmiSolution lmi;  ///< at the r used
   gains::Gains gains;
   std::optional<IntegralDesignResult> integral;  ///< if the design has asmc_integral
-  std::map<std::string, double> timings_s;  ///< per stage, wall seconds
+  std::map<std::string, double> timings_s;       ///< per stage, wall seconds
   double total_s = 0.0;
 };
 

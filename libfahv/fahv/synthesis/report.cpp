@@ -95,7 +95,8 @@ std::string format_report(const SynthesisReport& r) {
      << ", delta = " << fmt("%.6g", g.delta) << "\n";
   if (r.integral) {
     const auto& ir = *r.integral;
-    os << "== 6. asmc_integral: augmented error model [x - xm; integrals of V, h errors] (11 states)\n";
+    os << "== 6. asmc_integral: augmented error model [x - xm; integrals of V, h errors] (11 "
+          "states)\n";
     os << "   augmented LQR: relative Riccati residual " << fmt("%.3e", ir.lqr.riccati_residual_rel)
        << ", ||Abar - Am - Bbar K||/||Abar|| = " << fmt("%.3e", ir.matching_rel)
        << ", max Re eig(Am) = " << fmt("%.6g", ir.max_real_eig_Am) << " 1/s\n";
@@ -105,8 +106,9 @@ std::string format_report(const SynthesisReport& r) {
        << "\n";
     os << "   max eig(X) = " << fmt("%.6e", ir.recheck.max_eig_X)
        << ", max eig(Schur LMI) = " << fmt("%.6e", ir.recheck.max_eig_lmi)
-       << ", ||S|| (scaled) = " << fmt("%.6g", ir.gains.S_norm) << ", q = "
-       << fmt("%.6g", ir.gains.q) << ", delta = " << fmt("%.6g", ir.gains.delta) << "\n";
+       << ", ||S|| (scaled) = " << fmt("%.6g", ir.gains.S_norm)
+       << ", q = " << fmt("%.6g", ir.gains.q) << ", delta = " << fmt("%.6g", ir.gains.delta)
+       << "\n";
     os << "   sliding poles [1/s]:";
     for (Eigen::Index i = 0; i < ir.eig_sliding.size(); ++i)
       os << "  " << complex_str(ir.eig_sliding(i));

@@ -25,8 +25,8 @@ run::Trace inprocess_trace(const std::filesystem::path& dir, const std::filesyst
 void expect_distributed_equals_inprocess(const std::string& controller, int domain) {
   const auto dir = fresh_dir("equal_" + controller);
   const auto config = write_sim_config(dir);
-  const std::vector<std::string> extra = {"--case", "case2", "--horizon", "2", "--controller",
-                                          controller};
+  const std::vector<std::string> extra = {"--case", "case2",        "--horizon",
+                                          "2",      "--controller", controller};
   const auto run = fly_distributed(dir, config, domain, extra);
   ASSERT_EQ(run.plant_code, 0) << run.plant_log;
   ASSERT_EQ(run.reference_code, 0) << run.reference_log;

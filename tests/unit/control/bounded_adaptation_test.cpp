@@ -175,7 +175,7 @@ TEST(AsmcIntegral, LawOnTheAugmentedErrorAndItsIntegrals) {
   const auto& ig = *g.integral;
   const auto in = test_input(g);
   AsmcIntegralController c;
-  c.configure(g, settings_with("adaptation: {leakage: none}\n"));
+  c.configure(g, settings_with("integral_of: x_minus_xm\nadaptation: {leakage: none}\n"));
   const auto o0 = c.compute(in);
   const State e = in.x - in.xm;
   gains::AugVector ea;
@@ -194,9 +194,9 @@ TEST(AsmcIntegral, LawOnTheAugmentedErrorAndItsIntegrals) {
   EXPECT_GT(o1.rho_hat, 0.0);
   c.reset();
   EXPECT_TRUE(c.zeta().isZero());
-  // integral_of: x_minus_r integrates C x - r instead.
+  // The default, integral_of: x_minus_r, integrates C x - r instead.
   AsmcIntegralController cr;
-  cr.configure(g, settings_with("integral_of: x_minus_r\n"));
+  cr.configure(g, settings_with(""));
   cr.compute(in);
   const Vector2 y(in.x(kV), in.x(kH));
   EXPECT_TRUE(cr.zeta().isApprox(1e-3 * (y - in.r), 1e-14));
@@ -252,7 +252,7 @@ TEST(AsmcIntegral, AntiWindupStopsIntegratingWhileALimitClips) {
   AsmcIntegralController wound;
   wound.configure(g, off);
   for (int k = 0; k < 50; ++k) wound.compute(in);
-  EXPECT_NEAR(wound.zeta()(0), 50 * 1e-3 * (in.x(kV) - in.xm(kV)), 1e-12);
+  EXPECT_NEAR(wound.zeta()(0), 50 * 1e-3 * (in.x(kV) - in.r(0)), 1e-12);
 }
 
 }  // namespace

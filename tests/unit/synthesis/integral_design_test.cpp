@@ -31,10 +31,10 @@ TEST(SynthesisIntegral, AugmentedModelAndMatching) {
   const IntegralDesignResult& ir = *r.integral;
   const gains::IntegralGains& g = ir.gains;
   // Abar = [Am 0; C 0], Bbar = [B; 0].
-  EXPECT_EQ(ir.Abar.topLeftCorner<9, 9>(), r.ref.Am);
-  EXPECT_EQ(ir.Abar.bottomLeftCorner<2, 9>(), r.sys.C);
+  EXPECT_TRUE((ir.Abar.topLeftCorner<9, 9>() == r.ref.Am));
+  EXPECT_TRUE((ir.Abar.bottomLeftCorner<2, 9>() == r.sys.C));
   EXPECT_TRUE(ir.Abar.rightCols<2>().isZero());
-  EXPECT_EQ(ir.Bbar.topRows<9>(), r.sys.B);
+  EXPECT_TRUE((ir.Bbar.topRows<9>() == r.sys.B));
   EXPECT_TRUE(ir.Bbar.bottomRows<2>().isZero());
   // Matching Abar - Am_a = Bbar K (recomputed here), Am_a Hurwitz.
   EXPECT_LT((ir.Abar - g.Am - ir.Bbar * g.K).norm() / ir.Abar.norm(), 1e-12);
@@ -66,8 +66,8 @@ TEST(SynthesisIntegral, Theorem1VerifiedFromTheGainsAlone) {
   EXPECT_LT((g.S * g.P - Bbar.transpose()).norm() / Bbar.norm(), 1e-9);  // S = Bbar^T P^-1
   EXPECT_LT((g.SB_inv * g.S * Bbar - gains::InputSquare::Identity()).norm(), 1e-9);
   // At 10 r* the same P fails, naming X.
-  const LmiCheck bad = verify_lmi(Dinv * g.Am * scale.asDiagonal(), Dinv * Bbar,
-                                  Dinv * g.P * Dinv, g.mu, 10.0 * g.r_margin);
+  const LmiCheck bad = verify_lmi(Dinv * g.Am * scale.asDiagonal(), Dinv * Bbar, Dinv * g.P * Dinv,
+                                  g.mu, 10.0 * g.r_margin);
   EXPECT_FALSE(bad.passed);
   EXPECT_NE(bad.diagnostic.find("max eig(X)"), std::string::npos) << bad.diagnostic;
   EXPECT_TRUE(ir.margin.at_margin.check.passed);
@@ -131,9 +131,9 @@ Eigen::Vector2d steady_error(const std::string& which, const gains::Gains& g) {
   s.control_period_s = 1e-3;
   c->configure(g, s);
   model::State d = model::State::Zero();
-  d(model::kV) = 0.05;   // ft/s^2
-  d(model::kH) = 0.5;    // ft/s
-  d(model::kQ) = 1e-4;   // rad/s^2
+  d(model::kV) = 0.05;  // ft/s^2
+  d(model::kH) = 0.5;   // ft/s
+  d(model::kQ) = 1e-4;  // rad/s^2
   model::State x = model::State::Zero();
   control::ControllerInput in;
   in.xm = g.x_trim;
@@ -157,7 +157,8 @@ TEST(SynthesisIntegral, IntegralActionRemovesTheSteadyError) {
   const Eigen::Vector2d e_int = steady_error("asmc_integral", g);
   RecordProperty("asmc_e_h_ft", std::to_string(e_asmc(1)));
   RecordProperty("asmc_integral_e_h_ft", std::to_string(e_int(1)));
-  EXPECT_GT(std::abs(e_asmc(1)), 1.0) << "the mismatch must leave a visible error without integrals";
+  EXPECT_GT(std::abs(e_asmc(1)), 1.0)
+      << "the mismatch must leave a visible error without integrals";
   EXPECT_LT(std::abs(e_int(1)), 0.01 * std::abs(e_asmc(1)));
   EXPECT_LT(std::abs(e_int(0)), 1e-2);
 }

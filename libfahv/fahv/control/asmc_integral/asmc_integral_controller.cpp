@@ -22,15 +22,16 @@ void AsmcIntegralController::configure(const gains::Gains& gains,
   settings_ = settings;
   q_ = ig_.q;
   delta_ = ig_.delta;
-  integral_of_ = IntegralOf::x_minus_xm;
+  integral_of_ = IntegralOf::x_minus_r;  // measured: half the max |h - h_ref| (study §7)
   anti_windup_ = true;
   if (settings.own) {
     q_ = settings.own->non_negative_or("q", q_);
     delta_ = settings.own->positive_or("delta", delta_);
     if (settings.own->has("integral_of")) {
-      integral_of_ = settings.own->choice("integral_of", {"x_minus_xm", "x_minus_r"}) == "x_minus_r"
-                         ? IntegralOf::x_minus_r
-                         : IntegralOf::x_minus_xm;
+      integral_of_ =
+          settings.own->choice("integral_of", {"x_minus_r", "x_minus_xm"}) == "x_minus_xm"
+              ? IntegralOf::x_minus_xm
+              : IntegralOf::x_minus_r;
     }
     anti_windup_ = settings.own->boolean_or("anti_windup", anti_windup_);
   }

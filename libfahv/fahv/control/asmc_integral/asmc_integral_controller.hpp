@@ -1,8 +1,8 @@
 // Adaptive sliding-mode control on the tracking-error model augmented with the
 // integrals of the V and h errors (synthesis/integral_design.hpp):
 //
-//   e = x - xm,  zeta_dot = C e  (integral_of: x_minus_xm)
-//                zeta_dot = C x - r  (integral_of: x_minus_r)
+//   e = x - xm,  zeta_dot = C x - r   (integral_of: x_minus_r, the default)
+//                zeta_dot = C e       (integral_of: x_minus_xm, the design model's)
 //   e_a = [e; zeta],  s = S e_a
 //   u = -M x + G r - K e_a - (S Bbar)^-1 S Am_a e_a
 //       - (S Bbar)^-1 ||S|| ||e|| rho_hat s / (||s|| + delta)
@@ -11,7 +11,9 @@
 // x, e, u deviations from trim; norms in the scaled coordinates (||S|| the
 // scaled norm of the augmented S, ||e|| = ||e ./ Dx|| of the 9 plant states: the
 // mismatch psi enters the plant states only, so ||[psi; 0]|| <= r ||e|| is the
-// bound Theorem 1 needs). Any steady state has C e = 0 (x - xm) or C x = r.
+// bound Theorem 1 needs). Any steady state has C x = r (x - r) or C e = 0 (x - xm).
+// With x - r, zeta_dot = C e + (C xm - r): the reference model's lag enters as a
+// known, decaying input; the plant then leads xm and max |h - h_ref| halves.
 // Anti-windup (conditional integration): when controller.saturation is on and a
 // limit clips u_k, neither zeta nor rho_hat is advanced over that period.
 // zeta and rho_hat are advanced by forward Euler after u_k is computed.
@@ -45,7 +47,7 @@ class AsmcIntegralController final : public Controller {
   ControllerSettings settings_;
   double q_ = 0.0;
   double delta_ = 0.0;
-  IntegralOf integral_of_ = IntegralOf::x_minus_xm;
+  IntegralOf integral_of_ = IntegralOf::x_minus_r;
   bool anti_windup_ = true;
   AdaptationSettings adaptation_;
   double rho_hat_ = 0.0;
