@@ -18,9 +18,10 @@ loop:
 
 plant:
   alpha_limit_deg: 30.0      # deg. |alpha| beyond this leaves the model's domain: the run stops
-  integrator: cvode          # cvode: CVODE BDF, adaptive, restarted every period | erk: fixed-step RK4
+  integrator: erk            # erk: fixed-step RK4 (Eigen) | arkode: the same RK4 in SUNDIALS ARKODE
+                             # | cvode: CVODE BDF, adaptive, restarted every period (README "Integrators")
   erk:                       # fixed-step explicit Runge-Kutta (classical RK4), no per-period restart
-    substeps: 2              # RK4 steps per control period (h = control_period_s / substeps)
+    substeps: 1              # RK4 steps per control period (h = control_period_s / substeps); erk and arkode
   cvode:                     # SUNDIALS CVODE, BDF with the exact Jacobian
     rtol: 1.0e-8             # -
     max_steps: 20000         # internal steps per control period
