@@ -33,6 +33,52 @@ Vec read_named_positive(const config::Section& parent, const std::string& key,
   return out;
 }
 
+// lmi.r: a positive number or {fraction_of_margin: f}, f in (0, 1).
+void read_r_choice(const config::Section& s, LmiDesign& lmi) {
+  if (!s.has("r")) s.fail("r", "missing: expected a positive number or {fraction_of_margin: f}");
+  if (s.node()["r"].IsMap()) {
+    const config::Section r = s.section("r");
+    lmi.r_is_fraction = true;
+    lmi.r_fraction = r.positive("fraction_of_margin");
+    if (!(lmi.r_fraction < 1.0))
+      r.fail("fraction_of_margin", std::to_string(lmi.r_fraction), "a number in (0, 1)");
+    r.finish();
+  } else {
+    lmi.r_is_fraction = false;
+    lmi.r_value = s.in_range("r", 1e-12, 1e6, "(robustness bound)");
+  }
+}
+
+IntegralDesign read_integral_design(const config::Section& s, const LmiDesign& lmi) {
+  IntegralDesign d;
+  {
+    const config::Section sc = s.section("scaling");
+    d.scale = Eigen::Vector2d(sc.in_range("V_integral_ft", 1e-6, 1e9, "ft"),
+                              sc.in_range("h_integral_ft_s", 1e-6, 1e9, "ft*s"));
+    sc.finish();
+  }
+  {
+    const config::Section w = s.section("lqr_weights");
+    d.lqr_weight = Eigen::Vector2d(w.in_range("V_integral", 1e-12, 1e12, "(LQR weight)"),
+                                   w.in_range("h_integral", 1e-12, 1e12, "(LQR weight)"));
+    w.finish();
+  }
+  {
+    const config::Section l = s.section("lmi");
+    d.lmi = lmi;
+    read_r_choice(l, d.lmi);
+    l.finish();
+  }
+  {
+    const config::Section a = s.section("adaptive");
+    d.q = a.in_range("q", 0.0, 1e6, "(adaptive gain)");
+    d.delta = a.in_range("delta", 1e-9, 1e6, "(boundary layer)");
+    a.finish();
+  }
+  s.finish();
+  return d;
+}
+
 }  // namespace
 
 DesignConfig load_design_config(const std::filesystem::path& file) {
@@ -85,18 +131,7 @@ DesignConfig load_design_config(const config::Section& root) {
   }
   {  // Theorem 1 (method.md §5)
     const config::Section s = root.section("lmi");
-    if (!s.has("r")) s.fail("r", "missing: expected a positive number or {fraction_of_margin: f}");
-    if (s.node()["r"].IsMap()) {
-      const config::Section r = s.section("r");
-      d.lmi.r_is_fraction = true;
-      d.lmi.r_fraction = r.positive("fraction_of_margin");
-      if (!(d.lmi.r_fraction < 1.0))
-        r.fail("fraction_of_margin", std::to_string(d.lmi.r_fraction), "a number in (0, 1)");
-      r.finish();
-    } else {
-      d.lmi.r_is_fraction = false;
-      d.lmi.r_value = s.in_range("r", 1e-12, 1e6, "(robustness bound)");
-    }
+    read_r_choice(s, d.lmi);
     const config::Section b = s.section("bisection");
     d.lmi.bisection_initial_r = b.in_range("initial_r", 1e-9, 1e9, "(robustness bound)");
     d.lmi.bisection_relative_tolerance = b.positive("relative_tolerance");
@@ -113,6 +148,9 @@ DesignConfig load_design_config(const config::Section& root) {
     d.delta = s.in_range("delta", 1e-9, 1e6, "(boundary layer)");
     s.finish();
   }
+  // asmc_integral (optional): the integral-augmented design.
+  if (const auto s = root.optional_section("asmc_integral"))
+    d.integral = read_integral_design(*s, d.lmi);
   root.finish();
   return d;
 }
