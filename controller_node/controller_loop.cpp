@@ -79,8 +79,7 @@ void run_controller_node(const NodeCommon& c) {
                       {&state_rescue.endpoint(), c.extra_subscribers},
                       {&state_reader, {std::string(tn::plant)}},
                       {&references.endpoint(), {std::string(tn::reference)}}},
-                     cfg.loop.startup_timeout_s);
-  watchdog.arm();
+                     cfg.loop.startup_timeout_s, watchdog);
 
   std::uint64_t expected = 0;  // controls sent
   std::uint64_t states = 0;    // plant states received

@@ -61,8 +61,7 @@ run::RunSummary run_plant_node(const PlantNodeOptions& options) {
                       {&clock_writer, with_extras({std::string(tn::reference)})},
                       {&control_reader, {std::string(tn::controller)}},
                       {&references.endpoint(), {std::string(tn::reference)}}},
-                     cfg.loop.startup_timeout_s);
-  watchdog.arm();
+                     cfg.loop.startup_timeout_s, watchdog);
 
   run::SummaryAccumulator acc(cfg.controller.name, reference::case_name(cfg.reference.which),
                               cfg.loop.control_period_s);

@@ -42,8 +42,7 @@ void run_reference_node(const NodeCommon& c) {
   guard.wait_matched({{&feeds.batch_endpoint(), window_readers},
                       {&feeds.monitor_endpoint(), c.observers},
                       {&clock_reader, {std::string(tn::plant)}}},
-                     cfg.loop.startup_timeout_s);
-  watchdog.arm();
+                     cfg.loop.startup_timeout_s, watchdog);
 
   // The reference is open loop (it depends on t only), so it can run ahead of
   // the plant: r_0 .. r_W now, then on each /clock tick t_k up to r_{k+W}

@@ -45,8 +45,10 @@ std::int64_t Watchdog::now_ns() noexcept {
       .count();
 }
 
-void Watchdog::arm() noexcept {
+void Watchdog::arm(std::chrono::milliseconds first_sample_allowance) noexcept {
   last_beat_ns_.store(now_ns());
+  allowance_until_ns_.store(now_ns() +
+                            std::chrono::nanoseconds(first_sample_allowance).count());
   armed_.store(true);
 }
 
@@ -85,7 +87,7 @@ void Watchdog::run() {
       std::fflush(nullptr);
       std::_Exit(exit_code_);
     }
-    if (armed_.load() && !teardown_) {
+    if (armed_.load() && !teardown_ && now >= allowance_until_ns_.load()) {
       const std::int64_t idle = now - last_beat_ns_.load(std::memory_order_relaxed);
       if (idle > std::chrono::nanoseconds(stall_timeout_).count()) {
         std::fprintf(stderr,

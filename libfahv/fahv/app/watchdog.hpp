@@ -36,7 +36,12 @@ class Watchdog {
   Watchdog& operator=(const Watchdog&) = delete;
 
   /// Starts the progress watch (after start-up, which has its own timeout).
-  void arm() noexcept;
+  /// Until first_sample() or `first_sample_allowance` has passed, a stall is
+  /// not reported: the peers may still be waiting for their own observers
+  /// (--wait-for), so the first sample of the flight can come late.
+  void arm(std::chrono::milliseconds first_sample_allowance = {}) noexcept;
+  /// The first sample from a peer arrived: the stall watch applies from now.
+  void first_sample() noexcept { allowance_until_ns_.store(0, std::memory_order_relaxed); }
   /// Progress; `what` (a string literal) says what the loop did last.
   void beat(std::uint64_t step, const char* what = "step") noexcept {
     step_.store(step, std::memory_order_relaxed);
@@ -65,6 +70,7 @@ class Watchdog {
   std::chrono::milliseconds grace_;
   std::atomic<bool> armed_{false};
   std::atomic<std::int64_t> last_beat_ns_{0};
+  std::atomic<std::int64_t> allowance_until_ns_{0};  // no stall report before this
   std::atomic<std::uint64_t> step_{0};
   std::atomic<const char*> what_{"start-up"};
   std::mutex mutex_;

@@ -74,7 +74,8 @@ void PeerGuard::check() const {
   }
 }
 
-void PeerGuard::wait_matched(const std::vector<Need>& needs, double timeout_s) const {
+void PeerGuard::wait_matched(const std::vector<Need>& needs, double timeout_s,
+                             app::Watchdog& watchdog) const {
   bool met = false;
   try {
     met = transport::wait_for_peers(
@@ -86,6 +87,10 @@ void PeerGuard::wait_matched(const std::vector<Need>& needs, double timeout_s) c
   if (!met)
     throw LockstepError(name_ + ": interrupted while waiting for peers", app::kExitInterrupted);
   check();
+  first_pending_ = true;
+  first_timeout_s_ = std::max(timeout_s, timeout_s_);
+  watchdog_ = &watchdog;
+  watchdog.arm(std::chrono::milliseconds(std::llround(first_timeout_s_ * 1000.0)));
 }
 
 }  // namespace fahv::lockstep

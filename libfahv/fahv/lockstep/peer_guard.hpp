@@ -47,7 +47,11 @@ class PeerGuard {
 
   /// Blocks until every need is met; throws LockstepError(app::kExitPeerLost) naming the
   /// missing peers per topic after `timeout_s`, or app::kExitInterrupted on a signal.
-  void wait_matched(const std::vector<Need>& needs, double timeout_s) const;
+  /// Then arms `watchdog`. The first sample taken may take up to `timeout_s`
+  /// too (not the peer timeout): a peer may still be waiting for observers
+  /// named by --wait-for that this node has already matched.
+  void wait_matched(const std::vector<Need>& needs, double timeout_s,
+                    app::Watchdog& watchdog) const;
   /// Throws LockstepError(app::kExitPeerLost) if one of the peers was lost, or
   /// an intruder (a second publisher of a topic of this flight, a second
   /// reader on its lockstep lane) was matched.
@@ -90,15 +94,20 @@ class PeerGuard {
   std::optional<T> take_impl(transport::Reader<T>& reader, const What& what, std::string_view from,
                              const std::string* ender) const {
     T out;
+    const double timeout_s = first_pending_ ? first_timeout_s_ : timeout_s_;
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(timeout_s_));
+                              std::chrono::duration<double>(timeout_s));
     for (;;) {
       const auto slice =
           std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(50));
       if (intruded()) check();  // one atomic load per sample: an intruder stops the flight at once
       if (reader.wait_take(out, slice)) {
         if (intruded()) check();
+        if (first_pending_) {
+          first_pending_ = false;
+          if (watchdog_ != nullptr) watchdog_->first_sample();
+        }
         return out;
       }
       if (transport::stop_requested()) {
@@ -109,7 +118,7 @@ class PeerGuard {
       check();
       if (std::chrono::steady_clock::now() >= deadline) {
         throw LockstepError(name_ + ": no " + describe(what) + " from " + std::string(from) +
-                                " within " + seconds(timeout_s_) + " (peer silent); stopping",
+                                " within " + seconds(timeout_s) + " (peer silent); stopping",
                             app::kExitPeerLost);
       }
     }
@@ -129,6 +138,10 @@ class PeerGuard {
   std::vector<std::string> peers_;
   double timeout_s_;
   bool armed_ = true;
+  // After wait_matched: the first sample has the start-up timeout.
+  mutable bool first_pending_ = false;
+  mutable double first_timeout_s_ = 0.0;
+  mutable app::Watchdog* watchdog_ = nullptr;
 };
 
 }  // namespace fahv::lockstep

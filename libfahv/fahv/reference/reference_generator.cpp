@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "fahv/model/column_product.hpp"
 
@@ -31,7 +32,45 @@ ReferenceGenerator::ReferenceGenerator(const ReferenceModel& model,
     for (Eigen::Index i = 0; i < eig.size(); ++i) fastest = std::max(fastest, std::abs(eig(i)));
     substeps_ = std::max(1, static_cast<int>(std::ceil(fastest * dt_ / 0.5)));
   }
+  if (settings_.which == Case::kCase2) make_linear_step(dt_ / substeps_);
   fill_sample();
+}
+
+void ReferenceGenerator::make_linear_step(double h) {
+  const double wn = settings_.prefilter_omega_n_rad_s;
+  const double zeta = settings_.prefilter_zeta;
+  // z' = Az z + bz: the rows of derivative() for Case II, r = [z(2), z(0)].
+  ZMatrix Az = ZMatrix::Zero();
+  Z bz = Z::Zero();
+  Az(0, 1) = 1.0;
+  Az(1, 0) = -wn * wn;
+  Az(1, 1) = -2.0 * zeta * wn;
+  bz(1) = wn * wn * command_dev_(1);
+  Az(2, 3) = 1.0;
+  Az(3, 2) = -wn * wn;
+  Az(3, 3) = -2.0 * zeta * wn;
+  bz(3) = wn * wn * command_dev_(0);
+  Az.bottomRightCorner<model::kNumStates, model::kNumStates>() = model_.Am;  // Eq. 4
+  Az.block<model::kNumStates, 1>(4, 2) = model_.Bm.col(0);                   // dV_ref
+  Az.block<model::kNumStates, 1>(4, 0) = model_.Bm.col(1);                   // dh_ref
+  // A posteriori: Az z + bz is derivative(z) at the origin and on each axis.
+  for (int j = -1; j < kZ; ++j) {
+    Z z = Z::Zero();
+    if (j >= 0) z(j) = 1.0;
+    const Z want = derivative(z);
+    const double err = (Az * z + bz - want).norm();
+    if (!(err <= 1e-12 * (1.0 + want.norm()))) {
+      throw std::logic_error("ReferenceGenerator: the Case II linear form differs from the "
+                             "reference dynamics by " + std::to_string(err));
+    }
+  }
+  const ZMatrix hA = h * Az;
+  const ZMatrix hA2 = hA * hA;
+  const ZMatrix hA3 = hA2 * hA;
+  const ZMatrix I = ZMatrix::Identity();
+  step_P_ = I + hA + hA2 / 2.0 + hA3 / 6.0 + hA3 * hA / 24.0;
+  step_q_ = h * ((I + hA / 2.0 + hA2 / 6.0 + hA3 / 24.0) * bz);
+  linear_ = true;
 }
 
 Vector2 ReferenceGenerator::r_deviation(const Z& z) const {
@@ -61,14 +100,22 @@ ReferenceGenerator::Z ReferenceGenerator::derivative(const Z& z) const {
   return d;
 }
 
+void ReferenceGenerator::rk4_substep(double h) {
+  const Z k1 = derivative(z_);
+  const Z k2 = derivative(z_ + 0.5 * h * k1);
+  const Z k3 = derivative(z_ + 0.5 * h * k2);
+  const Z k4 = derivative(z_ + h * k3);
+  z_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
 void ReferenceGenerator::advance() {
   const double h = dt_ / substeps_;
   for (int i = 0; i < substeps_; ++i) {
-    const Z k1 = derivative(z_);
-    const Z k2 = derivative(z_ + 0.5 * h * k1);
-    const Z k3 = derivative(z_ + 0.5 * h * k2);
-    const Z k4 = derivative(z_ + h * k3);
-    z_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    if (linear_) {
+      z_ = model::column_product(step_P_, z_) + step_q_;  // RK4 on z' = Az z + bz
+    } else {
+      rk4_substep(h);
+    }
   }
   ++step_;
   fill_sample();

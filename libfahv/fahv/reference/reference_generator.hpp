@@ -7,6 +7,10 @@
 // Case II: V_ref = V* + prefiltered dV step, h_ref = h* + prefiltered dh step.
 // Prefilter and reference model are integrated together with classical RK4 on a
 // fixed grid (sub-steps of the control period), so every run is reproducible.
+// In Case II the whole system is linear with a constant input, z' = Az z + bz,
+// and one RK4 sub-step is exactly z+ = P z + q with P = I + hAz + (hAz)^2/2 +
+// (hAz)^3/6 + (hAz)^4/24 and q = h (I + hAz/2 + (hAz)^2/6 + (hAz)^3/24) bz:
+// the same method, one 13x13 product a sub-step instead of four evaluations.
 #pragma once
 
 #include <cstdint>
@@ -47,9 +51,15 @@ class ReferenceGenerator {
   int substeps() const { return substeps_; }
 
  private:
-  using Z = Eigen::Matrix<double, 4 + model::kNumStates, 1>;  // [h_f, h_f', V_f, V_f', xm]
+  static constexpr int kZ = 4 + model::kNumStates;
+  using Z = Eigen::Matrix<double, kZ, 1>;  // [h_f, h_f', V_f, V_f', xm]
+  using ZMatrix = Eigen::Matrix<double, kZ, kZ>;
   Vector2 r_deviation(const Z& z) const;
   Z derivative(const Z& z) const;
+  void rk4_substep(double h);
+  // Case II: P and q of one sub-step (see the top of the file), checked
+  // against derivative() when made.
+  void make_linear_step(double h);
   void fill_sample();
 
   ReferenceModel model_;
@@ -59,6 +69,9 @@ class ReferenceGenerator {
   int substeps_;
   Vector2 command_dev_;  // [dV_cmd, dh_cmd]
   Z z_ = Z::Zero();
+  bool linear_ = false;  // Case II: z+ = P z + q
+  ZMatrix step_P_ = ZMatrix::Identity();
+  Z step_q_ = Z::Zero();
   std::uint64_t step_ = 0;
   ReferenceSample sample_;
 };

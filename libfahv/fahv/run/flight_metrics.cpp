@@ -29,12 +29,11 @@ StepMetrics FlightMetrics::evaluate(const StateSample& xs, const ReferenceSample
   // Eq. 1 and 3: the true plant's rate at (x_k, u_k).
   model::State x_dot = model::state_derivative(truth_, xs.x, us.u);
   if (disturbance_.enabled) x_dot += disturbance_.evaluate(xs.t);
-  const model::State xm_dot =
-      model::column_product(g.Am, xm) + model::column_product(g.Bm, r);  // Eq. 4
-  const model::State e_dot = x_dot - xm_dot;
   const control::Vector2 v = u + model::column_product(g.M, x) - model::column_product(g.G, r);
-  const model::State psi =
-      e_dot - model::column_product(g.Am, e) - model::column_product(g.B, v);  // Eq. 8
+  // Eq. 8, psi = e_dot - Am e - B v with e_dot = x_dot - (Am xm + Bm r) (Eq. 4);
+  // the Am xm terms cancel: psi = x_dot - Am x - Bm r - B v.
+  const model::State psi = x_dot - model::column_product(g.Am, x) -
+                           model::column_product(g.Bm, r) - model::column_product(g.B, v);
   StepMetrics m;
   m.psi_norm = (psi.array() / g.state_scale.array()).matrix().norm();
   m.e_norm = (e.array() / g.state_scale.array()).matrix().norm();

@@ -9,8 +9,8 @@
 // "rt/fahv/monitor/control", ...). --work-us spends U µs on each sample in the
 // listener, as a slow reader (ros2 topic echo formats every message) does.
 // The participant discovers as a ROS 2 tool run with ROS_LOCALHOST_ONLY=1 does
-// under rmw_fastrtps (UDPv4 whitelisted to 127.0.0.1, plus shared memory;
-// the default multicast discovery locators kept): a flight is loopback-only by
+// under rmw_fastrtps (UDPv4 whitelisted to 127.0.0.1, the default multicast
+// discovery locators kept): a flight is loopback-only by
 // default, and a tool on every interface announces addresses the nodes do not
 // use. Ends once a PlantState with status != 0 arrived on every PlantState topic
 // read and 1 s passed without data, or after --timeout (exit 1). Output:
@@ -28,7 +28,6 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -128,13 +127,12 @@ int main(int argc, char** argv) {
 
   fdds::DomainParticipantQos pq = fdds::PARTICIPANT_QOS_DEFAULT;
   pq.name(name);
-  // rmw_fastrtps with ROS_LOCALHOST_ONLY=1.
+  // rmw_fastrtps with ROS_LOCALHOST_ONLY=1, less its shared-memory transport
+  // (the nodes have none, so it carries nothing between them and the probe).
   pq.transport().use_builtin_transports = false;
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.emplace_back("127.0.0.1");
   pq.transport().user_transports.push_back(udp);
-  pq.transport().user_transports.push_back(
-      std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipant* participant = factory->create_participant(domain, pq);
   if (participant == nullptr) usage("cannot create the participant");

@@ -95,7 +95,9 @@ TEST_F(IntegratorsClosedLoop, ArkodeMatchesTheEigenRk4ToRounding) {
   const Track erk = fly(sim::IntegratorKind::kErk);
   const Track ark = fly(sim::IntegratorKind::kArkodeErk);
   ASSERT_EQ(ark.summary.status, RunStatus::kFinished);
-  expect_close(erk, ark, 1e-9, 1e-11);
+  // Rounding: 1e-9 ft of h = 85 000 ft and 1e-10 ft/s of V = 7 700 ft/s are
+  // about 1e-14 relative (the two sum the same stages in another order).
+  expect_close(erk, ark, 1e-9, 1e-10);
 }
 
 }  // namespace

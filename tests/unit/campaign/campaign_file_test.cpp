@@ -69,7 +69,7 @@ TEST(CampaignFile, ErrorsNameTheFileTheKeyTheValueAndWhatWasExpected) {
   EXPECT_EQ(error_with("cases: [case2]", "cases: [case9]"),
             "c.yaml: key 'cases[0]' = 'case9': expected one of case1, case2");
   EXPECT_EQ(error_with("controllers: [asmc, baseline]", "controllers: [asmc, pid]"),
-            "c.yaml: key 'controllers[1]' = 'pid': expected one of asmc, baseline");
+            "c.yaml: key 'controllers[1]' = 'pid': expected one of asmc, asmc_integral, baseline");
   EXPECT_EQ(error_with("  draws: 4", "  draws: 0"),
             "c.yaml: key 'monte_carlo.draws' = '0': expected an integer in [1, 10000000]");
   EXPECT_EQ(error_with("  metric: final_abs_e_h_ft", "  metric: e"),

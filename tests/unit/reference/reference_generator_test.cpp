@@ -49,6 +49,51 @@ TEST(ReferenceGenerator, Case2PrefilterMatchesTheClosedFormStepResponse) {
   EXPECT_EQ(g.sample().step, 6000u);
 }
 
+// Case II steps with the RK4 transition matrix; an RK4 written out here on the
+// same equations (prefilter, Eq. 4) must agree to round-off over 20 s, with a
+// coupled reference model, with one sub-step and with several.
+TEST(ReferenceGenerator, Case2LinearStepIsRk4OnTheSameEquations) {
+  ReferenceModel m = test_model();
+  for (int i = 0; i < kNumStates; ++i)
+    for (int j = 0; j < kNumStates; ++j) m.Am(i, j) += 0.05 * std::sin(1.0 + i + 3.0 * j);
+  m.Bm(kAlpha, 0) = 0.3;
+  m.Bm(kTheta, 1) = -0.2;
+  for (const double dt : {1e-3, 0.7}) {
+    ReferenceSettings s;
+    s.which = Case::kCase2;
+    ReferenceGenerator g(m, s, nominal(), dt);
+    const int n = g.substeps();
+    EXPECT_EQ(n >= 2, dt > 0.5) << dt;  // both paths: one sub-step and several
+    const double wn = s.prefilter_omega_n_rad_s, zeta = s.prefilter_zeta;
+    using Z = Eigen::Matrix<double, 4 + kNumStates, 1>;
+    auto f = [&](const Z& z) {
+      Z d;
+      d(0) = z(1);
+      d(1) = wn * wn * (s.case2_step_h_ft - z(0)) - 2.0 * zeta * wn * z(1);
+      d(2) = z(3);
+      d(3) = wn * wn * (s.case2_step_V_ft_s - z(2)) - 2.0 * zeta * wn * z(3);
+      d.tail<kNumStates>() = m.Am * z.tail<kNumStates>() + m.Bm * Vector2(z(2), z(0));
+      return d;
+    };
+    Z z = Z::Zero();
+    const int steps = static_cast<int>(std::lround(20.0 / dt));
+    for (int k = 0; k < steps; ++k) {
+      const double h = dt / n;
+      for (int i = 0; i < n; ++i) {
+        const Z k1 = f(z), k2 = f(z + 0.5 * h * k1), k3 = f(z + 0.5 * h * k2), k4 = f(z + h * k3);
+        z += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      }
+      g.advance();
+    }
+    const auto& r = g.sample();
+    EXPECT_NEAR(r.r(1) - m.x_trim(kH), z(0), 1e-9 * (1.0 + std::abs(z(0)))) << dt;
+    EXPECT_NEAR(r.r(0) - m.x_trim(kV), z(2), 1e-9 * (1.0 + std::abs(z(2)))) << dt;
+    for (int i = 0; i < kNumStates; ++i)
+      EXPECT_NEAR(r.xm(i) - m.x_trim(i), z(4 + i), 1e-9 * (1.0 + std::abs(z(4 + i))))
+          << "xm(" << i << "), dt " << dt;
+  }
+}
+
 TEST(ReferenceGenerator, ReferenceModelFollowsItsInput) {
   ReferenceSettings s;
   s.which = Case::kCase2;

@@ -81,7 +81,7 @@ TEST(RunConfig, ErrorsNameFileKeyAndValue) {
             std::string::npos);
   EXPECT_NE(
       error_with("name: asmc", "name: pid")
-          .find("key 'controller.name' = 'pid': expected a registered controller: asmc, baseline"),
+          .find("key 'controller.name' = 'pid': expected a registered controller: asmc, asmc_integral, baseline"),
       std::string::npos);
   EXPECT_NE(error_with("case: case1", "case: case3")
                 .find("key 'reference.case' = 'case3': expected one of: case1, case2"),
