@@ -88,6 +88,12 @@ find_package(fastrtps QUIET)
 if(NOT fastrtps_FOUND)
   fahv_missing("Fast DDS (fastrtps)" "libfastrtps-dev")
 endif()
+# DDS-Security files are checked with OpenSSL before a secure participant is
+# made (transport/security.cpp); Fast DDS's security plugins use it too.
+find_package(OpenSSL QUIET COMPONENTS Crypto)
+if(NOT OpenSSL_FOUND)
+  fahv_missing("OpenSSL" "libssl-dev")
+endif()
 find_program(FASTDDSGEN_EXECUTABLE fastddsgen)
 if(NOT FASTDDSGEN_EXECUTABLE)
   fahv_missing("fastddsgen" "fastddsgen")

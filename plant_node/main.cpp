@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
 
   return fahv::lockstep::run_node_main("plant_node", [&] {
     fahv::plant_node::PlantNodeOptions opt;
-    opt.common = fahv::lockstep::load_node_common(args);
+    opt.common = fahv::lockstep::load_node_common(args, fahv::transport::node::plant);
     fahv::run::require_outputs_writable(outputs);
     if (!outputs.trace_file.empty()) opt.trace_file = outputs.trace_file;
     opt.progress = !no_progress;

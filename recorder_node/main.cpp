@@ -109,6 +109,14 @@ int main(int argc, char** argv) {
     // A folder, a missing folder or an existing file without --overwrite is a
     // usage error naming the option, before any topic is matched.
     fahv::app::require_writable_file("--out", options.out, options.mcap.overwrite);
+    // The security files, before the output file is created.
+    try {
+      fahv::transport::check_security_option(options.participant,
+                                             fahv::transport::node::recorder);
+    } catch (const fahv::transport::SecurityError& e) {
+      std::fprintf(stderr, "recorder_node: usage error: %s\n", e.what());
+      return static_cast<int>(app::kExitUsage);
+    }
     std::optional<rn::Recorder> recorder;
     try {
       recorder.emplace(options);

@@ -7,7 +7,7 @@
 #                  [--domain N] [--out DIR] [--horizon S] [--no-record] [--no-plots] [--trace]
 #                  [--flight-id ID] [--namespaced] [--peers HOST[,HOST...]]
 #                  [--discovery-server ADDR[:PORT]] [--multicast] [--only NODE[,NODE...]]
-#                  [--wait-for NAME...]
+#                  [--wait-for NAME...] [--security DIR]
 #
 # A flight is local to this host by default (loopback only, no multicast);
 # --peers / --discovery-server / --multicast reach other hosts (README
@@ -17,6 +17,10 @@
 # --wait-for NAME...: the nodes hold step 0 until each named DDS participant
 # (an observer) has matched their monitor topics (/fahv/monitor/plant/state,
 # /fahv/monitor/reference, /fahv/monitor/control), so it misses nothing.
+# --security DIR: DDS-Security with the files scripts/make_security.sh made
+# in DIR (every node authenticated, discovery and data encrypted, each node
+# allowed its own topics only); a node refuses to start (exit code 2) naming a
+# missing or invalid file.
 #
 # Synthesis runs first when the gains are missing or stale (their recorded input
 # hashes differ from the vehicle and design files). A process that fails makes
@@ -30,12 +34,12 @@ build="${FAHV_BUILD_DIR:-$repo/build}"
 FAHV_EXIT_USAGE=2  # until the table is read below (fahv_config may not be built yet)
 say() { printf 'fly: %s\n' "$*"; }
 die() { printf 'fly: error: %s\n' "$*" >&2; exit "$FAHV_EXIT_USAGE"; }
-usage() { sed -n '6,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '6,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 case_name="" controller="" config="$repo/config/sim.yaml" domain="${ROS_DOMAIN_ID:-0}"
 out="" horizon="" record=1 plots=1 trace=0
 wait_for=()
-flight_id="" namespaced=0 peers=() discovery_server="" multicast=0 only=""
+flight_id="" namespaced=0 peers=() discovery_server="" multicast=0 only="" security=""
 while (($#)); do
   case "$1" in
     case1|case2) case_name="$1" ;;
@@ -53,6 +57,7 @@ while (($#)); do
     --discovery-server) discovery_server="${2:?--discovery-server needs ADDR[:PORT]}"; shift ;;
     --multicast) multicast=1 ;;
     --only) only="${2:?--only needs NODE[,NODE...]}"; shift ;;
+    --security) security="${2:?--security needs a folder}"; shift ;;
     --wait-for)
       [[ -n "${2:-}" && "${2:0:1}" != "-" ]] || die "--wait-for needs at least one participant name"
       while [[ -n "${2:-}" && "${2:0:1}" != "-" && "$2" != case1 && "$2" != case2 ]]; do
@@ -72,6 +77,11 @@ if [[ -z "$flight_id" ]]; then
 fi
 [[ "$flight_id" =~ ^[A-Za-z][A-Za-z0-9_]{0,39}$ ]] ||
   die "--flight-id '$flight_id': expected 1-40 letters, digits or '_', starting with a letter"
+if [[ -n "$security" ]]; then
+  [[ -d "$security" ]] ||
+    die "--security '$security': no such folder (make it with scripts/make_security.sh '$security')"
+  security="$(cd "$security" && pwd)"
+fi
 wanted() {  # wanted NODE: is NODE started here (--only)?
   [[ -z "$only" ]] || [[ ",$only," == *",$1,"* ]]
 }
@@ -184,6 +194,7 @@ net=(--flight-id "$flight_id")
 ((${#peers[@]})) && net+=(--peers "${peers[@]}")
 [[ -n "$discovery_server" ]] && net+=(--discovery-server "$discovery_server")
 ((multicast)) && net+=(--multicast)
+[[ -n "$security" ]] && net+=(--security "$security")
 common=(--config "$run_config" --gains "$out/gains.yaml" --domain "$domain" --case "$case_name"
         --controller "$controller" "${net[@]}")
 [[ -n "$horizon" ]] && common+=(--horizon "$horizon")
@@ -203,6 +214,7 @@ if [[ -z "$discovery_server" && ${#peers[@]} -eq 0 && $multicast -eq 0 ]]; then
 else
   say "network:${peers[*]:+ peers ${peers[*]}}${discovery_server:+ discovery server $discovery_server}$( ((multicast)) && printf ' multicast')"
 fi
+[[ -n "$security" ]] && say "DDS-Security: $security (authenticated, encrypted, per-node permissions)"
 t0=$(date +%s.%N)
 if ((record)) && wanted recorder_node; then
   start recorder_node "$recorder" --domain "$domain" --out "$out/recording.mcap" --bag-metadata \

@@ -17,7 +17,7 @@ packages=(
   build-essential cmake pkg-config git
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libsundials-dev coinor-libipopt-dev libsdp-dev libslicot-dev
-  liblapack-dev libblas-dev gfortran libssl-dev
+  liblapack-dev libblas-dev gfortran libssl-dev openssl
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libzstd-dev liblz4-dev
   gnuplot-nox zstd nodejs npm bc

@@ -6,10 +6,18 @@
 //                           leaves (deletes its participant) after --duration
 //   --role slow-observer    reads /fahv/plant/state on the observable lane,
 //                           --delay-ms per sample (a slow ROS 2 subscriber)
+//   --lane observable       control-writer / lockstep-reader on the observable
+//                           lane instead (/fahv/control, /fahv/plant/state)
+//   --blind                 control-writer: publish even when no reader matched
 // It joins the flight given by --flight-id (default: "default") on --domain,
-// prints how many samples it received and published, and exits after
-// --duration seconds (or on SIGTERM).
+// with --security DIR as the node of its --name would (its own certificate
+// and permissions, or a stranger's), prints
+//   received R published P matched M
+// (M: the most remote endpoints matched at once) and exits after --duration
+// seconds (or on SIGTERM). An endpoint that cannot be created (a permission
+// denied under DDS-Security) is printed as "refused: ..." with 0 counts, exit 3.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -28,6 +36,8 @@ int main(int argc, char** argv) {
   int domain = 0;
   std::string role, name = "stray_node";
   double duration_s = 5.0, delay_ms = 2.0;
+  std::string lane_name = "lockstep";
+  bool blind = false;
   ft::ParticipantOptions options;
   app.add_option("--domain", domain)->required();
   app.add_option("--role", role)
@@ -36,23 +46,34 @@ int main(int argc, char** argv) {
   app.add_option("--name", name, "participant name");
   app.add_option("--duration", duration_s, "seconds before it leaves");
   app.add_option("--delay-ms", delay_ms, "slow-observer: milliseconds per sample");
+  app.add_option("--lane", lane_name, "control-writer / lockstep-reader: the lane")
+      ->check(CLI::IsMember({"lockstep", "observable"}));
+  app.add_flag("--blind", blind, "control-writer: publish whether matched or not");
   ft::add_flight_network_options(app, options);
   CLI11_PARSE(app, argc, argv);
   ft::install_stop_signals();
 
-  ft::Participant participant(domain, name, options);
+  const ft::Lane lane = lane_name == "lockstep" ? ft::Lane::lockstep : ft::Lane::observable;
   std::atomic<long> received{0};
   long published = 0;
+  std::size_t matched = 0;
+  auto report = [&] {
+    std::printf("received %ld published %ld matched %zu\n", received.load(), published, matched);
+    std::fflush(stdout);
+  };
+  try {
+  ft::Participant participant(domain, name, options);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
   auto running = [&] { return !ft::stop_requested() && std::chrono::steady_clock::now() < end; };
   std::fprintf(stderr, "fahv_stray_participant: %s as %s on domain %d, flight %s\n", role.c_str(),
                name.c_str(), domain, options.flight_id.c_str());
   if (role == "control-writer") {
-    ft::Writer<fahv_msgs::msg::Control> writer(participant, ft::Lane::lockstep);
+    ft::Writer<fahv_msgs::msg::Control> writer(participant, lane);
     fahv::run::ControlSample u;
     u.u << 5.0, -0.5;
     while (running()) {
-      if (writer.matched_count() > 0) {
+      matched = std::max(matched, writer.matched_count());
+      if (blind || writer.matched_count() > 0) {
         writer.publish(fahv::lockstep::to_message(u));
         ++published;
         ++u.step;
@@ -60,9 +81,10 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   } else if (role == "lockstep-reader") {
-    ft::Reader<fahv_msgs::msg::PlantState> reader(participant, ft::Lane::lockstep);
+    ft::Reader<fahv_msgs::msg::PlantState> reader(participant, lane);
     fahv_msgs::msg::PlantState x;
     while (running()) {
+      matched = std::max(matched, reader.matched_count());
       if (reader.wait_take(x, std::chrono::milliseconds(20))) ++received;
     }
   } else {
@@ -77,7 +99,11 @@ int main(int argc, char** argv) {
                          });
     while (running()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  std::printf("received %ld published %ld\n", received.load(), published);
-  std::fflush(stdout);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fahv_stray_participant: refused: %s\n", e.what());
+    report();
+    return 3;
+  }
+  report();
   return 0;
 }

@@ -23,7 +23,13 @@ void add_node_options(CLI::App& app, NodeArgs& args, const std::string& default_
       ->expected(1, -1);
 }
 
-NodeCommon load_node_common(const NodeArgs& args) {
+NodeCommon load_node_common(const NodeArgs& args, std::string_view node) {
+  // The security files before anything else is read or written.
+  try {
+    transport::check_security_option(args.participant, node);
+  } catch (const transport::SecurityError& e) {
+    throw LockstepError(std::string(node) + ": usage error: " + e.what(), app::kExitUsage);
+  }
   NodeCommon c;
   static_cast<run::FlightInputs&>(c) = run::load_flight_inputs(args.flight);
   c.domain_id = args.domain_id;
@@ -47,6 +53,9 @@ int run_node_main(const std::string& node, const std::function<int()>& body) {
       std::fprintf(stderr, "%s\n", e.what());
       app::Watchdog::message_printed();
       return e.exit_code();
+    } catch (const transport::SecurityError& e) {  // found by the participant itself
+      std::fprintf(stderr, "%s: usage error: %s\n", node.c_str(), e.what());
+      return static_cast<int>(app::kExitUsage);
     }
   });
 }

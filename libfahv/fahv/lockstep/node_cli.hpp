@@ -7,6 +7,7 @@
 #include <chrono>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fahv/app/watchdog.hpp"
@@ -25,8 +26,9 @@ struct NodeArgs {
 /// The flight options (run/flight_inputs.hpp), --domain, --with-recorder,
 /// --wait-for and the flight and network options (transport/network_cli.hpp).
 void add_node_options(CLI::App& app, NodeArgs& args, const std::string& default_config);
-/// Loads everything; throws config::ConfigError naming the file and key.
-NodeCommon load_node_common(const NodeArgs& args);
+/// Loads everything; throws config::ConfigError naming the file and key, and
+/// LockstepError (usage) for a bad network option or security file of `node`.
+NodeCommon load_node_common(const NodeArgs& args, std::string_view node);
 
 /// Runs `body` with the signal handlers installed; prints the error of a
 /// failure as "<node>: <message>" and returns the exit code (app/exit_codes.hpp):

@@ -1,7 +1,7 @@
 #pragma once
 // The command-line options every DDS program of a flight shares (the three
-// lockstep nodes, recorder_node) and fly.sh passes on: which flight, and how
-// far its traffic goes (participant.hpp, network.hpp). Header-only: only the
+// lockstep nodes, recorder_node) and fly.sh passes on: which flight, how far
+// its traffic goes (participant.hpp, network.hpp) and DDS-Security (security.hpp). Header-only: only the
 // programs that use CLI11 include it.
 #include <CLI/CLI.hpp>
 #include <stdexcept>
@@ -9,6 +9,7 @@
 
 #include "fahv/transport/network.hpp"
 #include "fahv/transport/participant.hpp"
+#include "fahv/transport/security.hpp"
 
 namespace fahv::transport {
 
@@ -38,6 +39,17 @@ inline void add_flight_network_options(CLI::App& app, ParticipantOptions& option
                  "PORT; port 11811 by default)");
   app.add_flag("--multicast", options.network.multicast,
                "also multicast discovery on every interface (the Fast DDS default)");
+  app.add_option("--security", options.security_dir,
+                 "DDS-Security folder made by scripts/make_security.sh: authenticated, "
+                 "encrypted participants, each allowed its own topics only (files "
+                 "DIR/<node>/cert.pem, key.pem, permissions.p7s and the shared CA, governance)");
+}
+
+// With --security: checks the files of participant `name` before anything is
+// created or written; throws SecurityError naming the file (exit code 2).
+inline void check_security_option(const ParticipantOptions& options, std::string_view name) {
+  if (options.security_dir.empty()) return;
+  check_security_files(security_files(options.security_dir, name), name);
 }
 
 }  // namespace fahv::transport

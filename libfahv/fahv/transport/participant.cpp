@@ -18,6 +18,7 @@
 #include "fahv/transport/messages.hpp"
 #include "fahv/transport/qos.hpp"
 #include "fahv/transport/ros_graph.hpp"
+#include "fahv/transport/security.hpp"
 #include "fahv_msgs/msg/ControlPubSubTypes.h"
 #include "fahv_msgs/msg/PlantStatePubSubTypes.h"
 #include "fahv_msgs/msg/ReferencePubSubTypes.h"
@@ -96,6 +97,13 @@ class ParticipantCore::Listener : public dds::DomainParticipantListener {
  public:
   explicit Listener(ParticipantCore& core) : core_(core) {}
 
+  void onParticipantAuthentication(dds::DomainParticipant*,
+                                   rtps::ParticipantAuthenticationInfo&& info) override {
+    core_.on_authentication(
+        info.guid.guidPrefix,
+        info.status == rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT);
+  }
+
   void on_participant_discovery(dds::DomainParticipant*,
                                 rtps::ParticipantDiscoveryInfo&& info) override {
     const rtps::GuidPrefix_t& prefix = info.info.m_guid.guidPrefix;
@@ -103,12 +111,10 @@ class ParticipantCore::Listener : public dds::DomainParticipantListener {
                                   info.info.m_userData.data_vec(), prefix_string(prefix));
     std::string name = id.name;
     switch (info.status) {
-      case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT: {
-        const bool ours = core_.same_flight(id);
+      case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT:
+        // A peer once it is of this flight (and, when secure, authenticated).
         core_.on_discovered(prefix, std::move(id));
-        if (ours) core_.on_peer(PeerEvent::Kind::discovered, prefix, std::move(name));
         break;
-      }
       case rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT:
         if (core_.is_flight_peer(prefix))
           core_.on_peer(PeerEvent::Kind::removed, prefix, std::move(name));
@@ -132,6 +138,7 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name,
       domain_id_(domain_id),
       flight_id_(options.flight_id),
       namespaced_(options.namespaced),
+      secure_(!options.security_dir.empty()),
       listener_(std::make_unique<Listener>(*this)) {
   if (options.announcement_period >= options.lease) {
     throw std::invalid_argument(
@@ -155,6 +162,12 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name,
   discovery.leaseDuration = to_duration(lease);
   discovery.leaseDuration_announcementperiod = to_duration(options.announcement_period);
   apply_network(pq, options.network, domain_id_);
+  if (!options.security_dir.empty()) {
+    // Files first: a missing or wrong one is named here, not left to Fast DDS.
+    const SecurityFiles files = security_files(options.security_dir, name_);
+    check_security_files(files, name_);
+    apply_security(pq, files);
+  }
   const std::string ud = user_data_text(flight_id_);
   pq.user_data().setValue(std::vector<eprosima::fastrtps::rtps::octet>(ud.begin(), ud.end()));
 
@@ -162,6 +175,12 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name,
   // endpoints have their own listeners.
   participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
       static_cast<dds::DomainId_t>(domain_id_), pq, listener_.get(), dds::StatusMask::none());
+  if (participant_ == nullptr && !options.security_dir.empty()) {
+    throw std::runtime_error("fahv::transport: security set-up failed for " +
+                             where(name_, domain_id_) + " with the security folder " +
+                             security_files(options.security_dir, name_).dir.string() +
+                             ": Fast DDS refused the participant (its log lines above say why).");
+  }
   if (participant_ == nullptr) {
     throw std::runtime_error("fahv::transport: could not create the DDS participant of " +
                              where(name_, domain_id_) +
@@ -232,35 +251,78 @@ std::string ParticipantCore::flight_topic_name(std::string_view dds_name) const 
   return "rt/fahv/" + flight_id_ + std::string(dds_name.substr(std::string_view("rt/fahv").size()));
 }
 
+std::string ParticipantCore::foreign_note(const PeerIdentity& identity) {
+  const std::string key =
+      identity.flight.empty()
+          ? "participant " + identity.name + " " + identity.guid_prefix
+          : identity.flight + " " + identity.host + " " + std::to_string(identity.pid);
+  if (!foreign_reported_.insert(key).second) return {};
+  return identity.flight.empty()
+             ? "a participant that is not a fahvsim node (name '" + identity.name +
+                   "', GUID prefix " + identity.guid_prefix + ") is on domain " +
+                   std::to_string(domain_id_) +
+                   "; it may read this flight's observable topics but is never "
+                   "taken for a flight peer"
+             : "another flight (id " + identity.flight + ", host " + identity.host + ", pid " +
+                   std::to_string(identity.pid) + ") is on domain " +
+                   std::to_string(domain_id_) + "; this flight is unaffected";
+}
+
 void ParticipantCore::on_discovered(const rtps::GuidPrefix_t& prefix, PeerIdentity identity) {
-  std::string note;
+  std::string note, name = identity.name;
+  bool announce = false;
   {
     std::lock_guard lock(peers_mutex_);
+    // Secure: nothing is said of (or done with) a participant before it has
+    // authenticated (on_authentication).
+    const bool trusted = !secure_ || authenticated_.count(prefix) > 0;
     if (!same_flight(identity)) {
-      const std::string key =
-          identity.flight.empty()
-              ? "participant " + identity.name + " " + identity.guid_prefix
-              : identity.flight + " " + identity.host + " " + std::to_string(identity.pid);
-      if (foreign_reported_.insert(key).second) {
-        note = identity.flight.empty()
-                   ? "a participant that is not a fahvsim node (name '" + identity.name +
-                         "', GUID prefix " + identity.guid_prefix + ") is on domain " +
-                         std::to_string(domain_id_) + "; it may read this flight's observable topics but is never "
-                         "taken for a flight peer"
-                   : "another flight (id " + identity.flight + ", host " + identity.host +
-                         ", pid " + std::to_string(identity.pid) + ") is on domain " +
-                         std::to_string(domain_id_) + "; this flight is unaffected";
-      }
+      if (trusted) note = foreign_note(identity);
+    } else if (trusted) {
+      announce = peer_announced_.insert(prefix).second;
     }
     identities_[prefix] = std::move(identity);
   }
   if (!note.empty()) std::fprintf(stderr, "%s: %s.\n", name_.c_str(), note.c_str());
+  if (announce) on_peer(PeerEvent::Kind::discovered, prefix, std::move(name));
+}
+
+void ParticipantCore::on_authentication(const rtps::GuidPrefix_t& prefix, bool authorized) {
+  std::string note, name;
+  bool announce = false;
+  {
+    std::lock_guard lock(peers_mutex_);
+    const auto it = identities_.find(prefix);
+    if (authorized) {
+      authenticated_.insert(prefix);
+      if (it != identities_.end()) {
+        if (same_flight(it->second)) {
+          announce = peer_announced_.insert(prefix).second;
+          name = it->second.name;
+        } else {
+          note = foreign_note(it->second);
+        }
+      }
+    } else {
+      authenticated_.erase(prefix);
+      if (foreign_reported_.insert("unauthenticated " + prefix_string(prefix)).second) {
+        note = "a participant that failed DDS-Security authentication (" +
+               (it != identities_.end() ? "name '" + it->second.name + "', " : std::string()) +
+               "GUID prefix " + prefix_string(prefix) + ") is on domain " +
+               std::to_string(domain_id_) +
+               "; it receives nothing from this flight and nothing it sends is taken";
+      }
+    }
+  }
+  if (!note.empty()) std::fprintf(stderr, "%s: %s.\n", name_.c_str(), note.c_str());
+  if (announce) on_peer(PeerEvent::Kind::discovered, prefix, std::move(name));
 }
 
 bool ParticipantCore::is_flight_peer(const rtps::GuidPrefix_t& prefix) const {
   std::lock_guard lock(peers_mutex_);
   const auto it = identities_.find(prefix);
-  return it != identities_.end() && same_flight(it->second);
+  return it != identities_.end() && same_flight(it->second) &&
+         (!secure_ || authenticated_.count(prefix) > 0);
 }
 
 std::string ParticipantCore::describe_peer(const rtps::GuidPrefix_t& prefix) const {
@@ -368,6 +430,7 @@ void ParticipantCore::on_peer(PeerEvent::Kind kind, const rtps::GuidPrefix_t& pr
       peer.name = event.name;
       peer.alive = true;
     } else {
+      peer_announced_.erase(prefix);  // announced again should it come back
       if (event.name.empty()) event.name = peer.name;
       if (peer.name.empty()) peer.name = event.name;
     }

@@ -19,6 +19,13 @@
 //
 // Network (network.hpp): this host only by default (UDPv4 on 127.0.0.1, no
 // multicast); other hosts through initial peers or a discovery server.
+//
+// Security (security.hpp): with `security_dir`, DDS-Security's builtin
+// plugins authenticate every participant, encrypt discovery and data, and
+// enforce each node's permissions; the files are checked first. Fast DDS
+// reports every participant it hears of, authenticated or not: a secure
+// participant takes a remote one for a peer (and its end for a lost peer)
+// only once it has authenticated, and says once of each that failed.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -78,6 +85,8 @@ struct ParticipantOptions {
   // Topics /fahv/<flight_id>/... (and /fahv/<flight_id>/clock) instead of /fahv/...
   bool namespaced = false;
   NetworkOptions network;
+  // DDS-Security folder (scripts/make_security.sh); empty: no security.
+  std::string security_dir;
 };
 
 // Checks a flight id; throws std::invalid_argument saying what is expected.
@@ -137,6 +146,9 @@ class ParticipantCore {
 
   void on_peer(PeerEvent::Kind kind, const eprosima::fastrtps::rtps::GuidPrefix_t& prefix,
                std::string name);
+  // DDS-Security's verdict on a remote participant (the listener calls it).
+  void on_authentication(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix, bool authorized);
+  bool secure() const { return secure_; }
 
  private:
   class Listener;
@@ -150,6 +162,11 @@ class ParticipantCore {
   int domain_id_;
   std::string flight_id_;
   bool namespaced_;
+  bool secure_ = false;
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> authenticated_;   // peers_mutex_
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> peer_announced_;  // peers_mutex_
+  // The note on a participant of another flight (or none), once per participant.
+  std::string foreign_note(const PeerIdentity& identity);  // with peers_mutex_ held
   std::atomic<bool> intruded_{false};
   std::string intruder_;  // guarded by peers_mutex_
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, PeerIdentity> identities_;  // peers_mutex_
