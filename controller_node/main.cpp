@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   fahv::lockstep::add_node_options(app, args, FAHV_DEFAULT_SIM);
   if (auto code = fahv::app::parse_command_line(app, argc, argv)) return *code;
   return fahv::lockstep::run_node_main("controller_node", [&] {
-    fahv::controller_node::run_controller_node(fahv::lockstep::load_node_common(args, fahv::transport::node::controller));
+    fahv::controller_node::run_controller_node(
+        fahv::lockstep::load_node_common(args, fahv::transport::node::controller));
     return 0;
   });
 }

@@ -40,8 +40,8 @@
 #include <vector>
 
 #include "fahv/app/command_line.hpp"
-#include "fahv/app/watchdog.hpp"
 #include "fahv/app/output_path.hpp"
+#include "fahv/app/watchdog.hpp"
 #include "fahv/recording/compression.hpp"
 #include "fahv/transport/network_cli.hpp"
 #include "fahv/transport/signals.hpp"
@@ -111,8 +111,7 @@ int main(int argc, char** argv) {
     fahv::app::require_writable_file("--out", options.out, options.mcap.overwrite);
     // The security files, before the output file is created.
     try {
-      fahv::transport::check_security_option(options.participant,
-                                             fahv::transport::node::recorder);
+      fahv::transport::check_security_option(options.participant, fahv::transport::node::recorder);
     } catch (const fahv::transport::SecurityError& e) {
       std::fprintf(stderr, "recorder_node: usage error: %s\n", e.what());
       return static_cast<int>(app::kExitUsage);

@@ -62,43 +62,43 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   };
   try {
-  ft::Participant participant(domain, name, options);
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
-  auto running = [&] { return !ft::stop_requested() && std::chrono::steady_clock::now() < end; };
-  std::fprintf(stderr, "fahv_stray_participant: %s as %s on domain %d, flight %s\n", role.c_str(),
-               name.c_str(), domain, options.flight_id.c_str());
-  if (role == "control-writer") {
-    ft::Writer<fahv_msgs::msg::Control> writer(participant, lane);
-    fahv::run::ControlSample u;
-    u.u << 5.0, -0.5;
-    while (running()) {
-      matched = std::max(matched, writer.matched_count());
-      if (blind || writer.matched_count() > 0) {
-        writer.publish(fahv::lockstep::to_message(u));
-        ++published;
-        ++u.step;
+    ft::Participant participant(domain, name, options);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
+    auto running = [&] { return !ft::stop_requested() && std::chrono::steady_clock::now() < end; };
+    std::fprintf(stderr, "fahv_stray_participant: %s as %s on domain %d, flight %s\n", role.c_str(),
+                 name.c_str(), domain, options.flight_id.c_str());
+    if (role == "control-writer") {
+      ft::Writer<fahv_msgs::msg::Control> writer(participant, lane);
+      fahv::run::ControlSample u;
+      u.u << 5.0, -0.5;
+      while (running()) {
+        matched = std::max(matched, writer.matched_count());
+        if (blind || writer.matched_count() > 0) {
+          writer.publish(fahv::lockstep::to_message(u));
+          ++published;
+          ++u.step;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    } else if (role == "lockstep-reader") {
+      ft::Reader<fahv_msgs::msg::PlantState> reader(participant, lane);
+      fahv_msgs::msg::PlantState x;
+      while (running()) {
+        matched = std::max(matched, reader.matched_count());
+        if (reader.wait_take(x, std::chrono::milliseconds(20))) ++received;
+      }
+    } else {
+      const auto delay = std::chrono::duration<double, std::milli>(delay_ms);
+      ft::RawReader reader(participant,
+                           ft::RawReaderOptions{std::string(ft::topic::plant_state.dds_name),
+                                                std::string(ft::topic::plant_state.dds_type),
+                                                ft::topic::plant_state.qos, true},
+                           [&](ft::RawSample&&) {
+                             ++received;
+                             std::this_thread::sleep_for(delay);
+                           });
+      while (running()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-  } else if (role == "lockstep-reader") {
-    ft::Reader<fahv_msgs::msg::PlantState> reader(participant, lane);
-    fahv_msgs::msg::PlantState x;
-    while (running()) {
-      matched = std::max(matched, reader.matched_count());
-      if (reader.wait_take(x, std::chrono::milliseconds(20))) ++received;
-    }
-  } else {
-    const auto delay = std::chrono::duration<double, std::milli>(delay_ms);
-    ft::RawReader reader(participant,
-                         ft::RawReaderOptions{std::string(ft::topic::plant_state.dds_name),
-                                              std::string(ft::topic::plant_state.dds_type),
-                                              ft::topic::plant_state.qos, true},
-                         [&](ft::RawSample&&) {
-                           ++received;
-                           std::this_thread::sleep_for(delay);
-                         });
-    while (running()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fahv_stray_participant: refused: %s\n", e.what());
     report();

@@ -1,8 +1,8 @@
 #pragma once
 // The command-line options every DDS program of a flight shares (the three
 // lockstep nodes, recorder_node) and fly.sh passes on: which flight, how far
-// its traffic goes (participant.hpp, network.hpp) and DDS-Security (security.hpp). Header-only: only the
-// programs that use CLI11 include it.
+// its traffic goes (participant.hpp, network.hpp) and DDS-Security (security.hpp). Header-only:
+// only the programs that use CLI11 include it.
 #include <CLI/CLI.hpp>
 #include <stdexcept>
 #include <string>

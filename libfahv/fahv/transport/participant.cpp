@@ -264,8 +264,8 @@ std::string ParticipantCore::foreign_note(const PeerIdentity& identity) {
                    "; it may read this flight's observable topics but is never "
                    "taken for a flight peer"
              : "another flight (id " + identity.flight + ", host " + identity.host + ", pid " +
-                   std::to_string(identity.pid) + ") is on domain " +
-                   std::to_string(domain_id_) + "; this flight is unaffected";
+                   std::to_string(identity.pid) + ") is on domain " + std::to_string(domain_id_) +
+                   "; this flight is unaffected";
 }
 
 void ParticipantCore::on_discovered(const rtps::GuidPrefix_t& prefix, PeerIdentity identity) {

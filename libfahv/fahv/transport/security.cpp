@@ -67,7 +67,8 @@ X509Ptr read_certificate(const fs::path& file, const std::string& role) {
 
 X509Ptr read_ca(const fs::path& file, const std::string& role) {
   X509Ptr ca = read_certificate(file, role);
-  if (X509_check_ca(ca.get()) == 0) fail(file, role, "not a CA certificate (basicConstraints CA:TRUE)");
+  if (X509_check_ca(ca.get()) == 0)
+    fail(file, role, "not a CA certificate (basicConstraints CA:TRUE)");
   return ca;
 }
 
@@ -128,7 +129,9 @@ std::string squeeze(std::string s) {
   return out;
 }
 
-std::string file_uri(const fs::path& p) { return "file://" + p.string(); }
+std::string file_uri(const fs::path& p) {
+  return "file://" + p.string();
+}
 
 }  // namespace
 
@@ -183,7 +186,8 @@ void check_security_files(const SecurityFiles& f, std::string_view name_view) {
     // No passphrase prompt: the nodes need an unencrypted key.
     KeyPtr key(PEM_read_bio_PrivateKey(
         bio.get(), nullptr, [](char*, int, int, void*) { return 0; }, nullptr));
-    if (!key) fail(f.private_key, role, "not an unencrypted PEM private key (" + openssl_error() + ")");
+    if (!key)
+      fail(f.private_key, role, "not an unencrypted PEM private key (" + openssl_error() + ")");
     if (X509_check_private_key(cert.get(), key.get()) != 1) {
       ERR_clear_error();
       fail(f.private_key, role, "it is not the key of " + f.certificate.string());

@@ -22,7 +22,9 @@ using namespace std::chrono_literals;
 
 const std::string kMakeSecurity = FAHV_SOURCE_DIR "/scripts/make_security.sh";
 
-int shell(const std::string& cmd) { return std::system(cmd.c_str()); }
+int shell(const std::string& cmd) {
+  return std::system(cmd.c_str());
+}
 
 // The security folder of the flights (with an observer identity,
 // intruder_node, that may read but not publish), made once per test binary.
@@ -59,11 +61,11 @@ Flight start_flight(ProcessGroup& g, const fs::path& dir, int domain, const std:
                     bool secure, bool with_recorder) {
   Flight f;
   f.dir = dir;
-  std::vector<std::string> common = {"--config",     write_sim_config(dir).string(),
-                                     "--gains",      shared_gains().string(),
-                                     "--domain",     std::to_string(domain),
-                                     "--flight-id",  "sec",
-                                     "--horizon",    horizon};
+  std::vector<std::string> common = {"--config",    write_sim_config(dir).string(),
+                                     "--gains",     shared_gains().string(),
+                                     "--domain",    std::to_string(domain),
+                                     "--flight-id", "sec",
+                                     "--horizon",   horizon};
   std::vector<std::string> net = {"--flight-id", "sec"};
   if (secure) {
     common.insert(common.end(), {"--security", security_dir().string()});
@@ -85,10 +87,9 @@ Flight start_flight(ProcessGroup& g, const fs::path& dir, int domain, const std:
   };
   f.reference = g.start("reference_node", with("reference_node/reference_node", {}));
   f.controller = g.start("controller_node", with("controller_node/controller_node", {}));
-  f.plant = g.start(
-      "plant_node",
-      with("plant_node/plant_node", {"--trace", (dir / "trace.csv").string(), "--summary-json",
-                                     (dir / "summary.json").string(), "--no-progress"}));
+  f.plant = g.start("plant_node", with("plant_node/plant_node",
+                                       {"--trace", (dir / "trace.csv").string(), "--summary-json",
+                                        (dir / "summary.json").string(), "--no-progress"}));
   return f;
 }
 
@@ -181,7 +182,8 @@ TEST(Security, SecureFlightEqualsThePlainFlightByteForByteAndIsRecorded) {
   expect_finished(g, f, true);
   const std::string secure = read_file(dir / "trace.csv");
   EXPECT_GT(secure.size(), 100000u);
-  EXPECT_TRUE(secure == plain_trace("3", 190)) << "the secure flight's trace differs from the plain one";
+  EXPECT_TRUE(secure == plain_trace("3", 190))
+      << "the secure flight's trace differs from the plain one";
   EXPECT_EQ(plant_state_count(dir / "recording.mcap"), 3001u);
 }
 
@@ -196,24 +198,22 @@ TEST(Security, ParticipantsWithoutAValidCertificateReceiveNothingAndCommandNothi
   const std::vector<std::size_t> strays = {
       g.start("plain_writer_lockstep",
               stray(191, "control-writer", "controller_node", {"--blind"})),
-      g.start("plain_writer_observable", stray(191, "control-writer", "controller_node",
-                                               {"--blind", "--lane", "observable"})),
+      g.start("plain_writer_observable",
+              stray(191, "control-writer", "controller_node", {"--blind", "--lane", "observable"})),
       g.start("plain_reader_lockstep", stray(191, "lockstep-reader", "eavesdropper", {})),
       g.start("plain_reader_observable",
               stray(191, "lockstep-reader", "eavesdropper2", {"--lane", "observable"})),
       // A stranger with its own CA and our node names: its files are valid,
       // its certificate is not from the flight's identity CA.
-      g.start("stranger_writer",
-              stray(191, "control-writer", "controller_node",
-                    {"--blind", "--security", stranger_dir().string()})),
-      g.start("stranger_reader", stray(191, "lockstep-reader", "recorder_node",
-                                       {"--lane", "observable", "--security",
-                                        stranger_dir().string()})),
+      g.start("stranger_writer", stray(191, "control-writer", "controller_node",
+                                       {"--blind", "--security", stranger_dir().string()})),
+      g.start("stranger_reader",
+              stray(191, "lockstep-reader", "recorder_node",
+                    {"--lane", "observable", "--security", stranger_dir().string()})),
   };
 #ifdef CYCLONE_OBSERVER
-  const auto cyclone = g.start(
-      "cyclone", {CYCLONE_OBSERVER, "191", "cyclone_intruder", "10", "4",
-                  "rt/fahv/monitor/plant/state", "rt/fahv/plant/state"});
+  const auto cyclone = g.start("cyclone", {CYCLONE_OBSERVER, "191", "cyclone_intruder", "10", "4",
+                                           "rt/fahv/monitor/plant/state", "rt/fahv/plant/state"});
 #endif
   ASSERT_TRUE(g.wait_all(120s)) << "the flight or a stray did not end";
   expect_finished(g, f, false);
@@ -224,8 +224,8 @@ TEST(Security, ParticipantsWithoutAValidCertificateReceiveNothingAndCommandNothi
     EXPECT_EQ(c.received, 0) << g[s].name() << ":\n" << g.log(s);
     EXPECT_EQ(c.matched, 0) << g[s].name() << ":\n" << g.log(s);
     attempts += c.published;
-    std::printf("[ measured ] %s: received %ld, matched %ld, published %ld\n",
-                g[s].name().c_str(), c.received, c.matched, c.published);
+    std::printf("[ measured ] %s: received %ld, matched %ld, published %ld\n", g[s].name().c_str(),
+                c.received, c.matched, c.published);
   }
   EXPECT_GT(attempts, 100) << "the blind writers tried to command the vehicle";
 #ifdef CYCLONE_OBSERVER
@@ -250,12 +250,11 @@ TEST(Security, ValidCertificateWithoutPermissionCannotPublishControl) {
   const Flight f = start_flight(g, dir, 192, "6", true, false);
   wait_flying(f);
   const std::string sec = security_dir().string();
-  const auto lockstep =
-      g.start("intruder_lockstep",
-              stray(192, "control-writer", "intruder_node", {"--blind", "--security", sec}));
-  const auto observable = g.start(
-      "intruder_observable", stray(192, "control-writer", "intruder_node",
-                                   {"--blind", "--lane", "observable", "--security", sec}));
+  const auto lockstep = g.start("intruder_lockstep", stray(192, "control-writer", "intruder_node",
+                                                           {"--blind", "--security", sec}));
+  const auto observable =
+      g.start("intruder_observable", stray(192, "control-writer", "intruder_node",
+                                           {"--blind", "--lane", "observable", "--security", sec}));
   const auto reader = g.start("intruder_reader", stray(192, "slow-observer", "intruder_node",
                                                        {"--delay-ms", "0", "--security", sec}));
   ASSERT_TRUE(g.wait_all(120s)) << "the flight or a stray did not end";
@@ -290,11 +289,11 @@ struct Refusal {
 };
 Refusal run_plant(const fs::path& sec, const fs::path& dir) {
   ProcessGroup g(dir);
-  const auto p = g.start(
-      "plant_node",
-      {bin("plant_node/plant_node"), "--config", write_sim_config(dir).string(), "--gains",
-       shared_gains().string(), "--domain", "193", "--horizon", "1", "--security", sec.string(),
-       "--trace", (dir / "trace.csv").string(), "--no-progress"});
+  const auto p =
+      g.start("plant_node",
+              {bin("plant_node/plant_node"), "--config", write_sim_config(dir).string(), "--gains",
+               shared_gains().string(), "--domain", "193", "--horizon", "1", "--security",
+               sec.string(), "--trace", (dir / "trace.csv").string(), "--no-progress"});
   EXPECT_TRUE(g.wait_all(60s));
   return {g.exit_code(p), g.log(p)};
 }
@@ -359,7 +358,8 @@ TEST(Security, MissingOrInvalidFilesStopTheNodeWithExitCode2NamingTheFile) {
     const Refusal r = run_plant(sec, sec.parent_path());
     EXPECT_EQ(r.code, app::kExitUsage) << c.name << ":\n" << r.log;
     EXPECT_NE(r.log.find("security file " + (sec / c.file).string()), std::string::npos)
-        << c.name << ":\n" << r.log;
+        << c.name << ":\n"
+        << r.log;
     EXPECT_NE(r.log.find(c.what), std::string::npos) << c.name << ":\n" << r.log;
     EXPECT_FALSE(fs::exists(sec.parent_path() / "trace.csv")) << c.name << ": nothing written";
   }
@@ -377,9 +377,9 @@ TEST(Security, MissingOrInvalidFilesStopTheNodeWithExitCode2NamingTheFile) {
     const fs::path sec =
         variant("recorder", [](const fs::path& d) { fs::remove(d / "recorder_node/cert.pem"); });
     ProcessGroup g(sec.parent_path());
-    const auto rec = g.start(
-        "recorder_node", {bin("recorder_node/recorder_node"), "--domain", "193", "--out",
-                          (sec.parent_path() / "r.mcap").string(), "--security", sec.string()});
+    const auto rec = g.start("recorder_node",
+                             {bin("recorder_node/recorder_node"), "--domain", "193", "--out",
+                              (sec.parent_path() / "r.mcap").string(), "--security", sec.string()});
     ASSERT_TRUE(g.wait_all(30s));
     EXPECT_EQ(g.exit_code(rec), app::kExitUsage) << g.log(rec);
     EXPECT_NE(g.log(rec).find("security file " + (sec / "recorder_node/cert.pem").string() +
@@ -421,10 +421,9 @@ TEST(Security, FlyShPassesTheFolderToEveryNodeAndMakeSecurityIsIdempotent) {
   const auto dir = fresh_dir("security_fly");
   ::setenv("FAHV_BUILD_DIR", FAHV_BINARY_DIR, 1);
   ProcessGroup g(dir);
-  const auto fly =
-      g.start("fly", {"/bin/bash", FAHV_SOURCE_DIR "/scripts/fly.sh", "case1", "--horizon", "2",
-                      "--domain", "195", "--no-plots", "--security", security_dir().string(),
-                      "--out", (dir / "run").string()});
+  const auto fly = g.start("fly", {"/bin/bash", FAHV_SOURCE_DIR "/scripts/fly.sh", "case1",
+                                   "--horizon", "2", "--domain", "195", "--no-plots", "--security",
+                                   security_dir().string(), "--out", (dir / "run").string()});
   ASSERT_TRUE(g.wait_all(180s)) << g.log(fly);
   EXPECT_EQ(g.exit_code(fly), 0) << g.log(fly);
   EXPECT_NE(g.log(fly).find("DDS-Security: " + security_dir().string()), std::string::npos);
@@ -434,7 +433,8 @@ TEST(Security, FlyShPassesTheFolderToEveryNodeAndMakeSecurityIsIdempotent) {
   }
   EXPECT_EQ(plant_state_count(dir / "run" / "recording.mcap"), 2001u);
 
-  // make_security.sh: a complete folder is left alone; a partial one refused naming what is missing.
+  // make_security.sh: a complete folder is left alone; a partial one refused naming what is
+  // missing.
   const std::string before = read_file(security_dir() / "plant_node/cert.pem");
   const auto log = dir / "make.log";
   EXPECT_EQ(shell(kMakeSecurity + " " + security_dir().string() + " --observer intruder_node > " +
