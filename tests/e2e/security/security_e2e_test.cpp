@@ -433,6 +433,30 @@ TEST(Security, FlyShPassesTheFolderToEveryNodeAndMakeSecurityIsIdempotent) {
   }
   EXPECT_EQ(plant_state_count(dir / "run" / "recording.mcap"), 2001u);
 
+  // A node that refuses its files: fly.sh ends with its code 2 and names it.
+  const fs::path broken =
+      variant("fly_broken", [](const fs::path& d) { fs::remove(d / "reference_node/key.pem"); });
+  const auto bad =
+      g.start("fly_broken", {"/bin/bash", FAHV_SOURCE_DIR "/scripts/fly.sh", "case1", "--horizon",
+                             "2", "--domain", "195", "--no-plots", "--security", broken.string(),
+                             "--out", (dir / "run_broken").string()});
+  ASSERT_TRUE(g.wait_all(120s)) << g.log(bad);
+  EXPECT_EQ(g.exit_code(bad), app::kExitUsage) << g.log(bad);
+  EXPECT_NE(g.log(bad).find("FAILED: reference_node"), std::string::npos) << g.log(bad);
+  EXPECT_NE(g.log(bad).find((broken / "reference_node/key.pem").string() +
+                            " (the private key of reference_node): missing"),
+            std::string::npos)
+      << g.log(bad);
+  const auto nowhere =
+      g.start("fly_nowhere", {"/bin/bash", FAHV_SOURCE_DIR "/scripts/fly.sh", "case1", "--security",
+                              (dir / "nowhere").string(), "--out", (dir / "run_nowhere").string()});
+  ASSERT_TRUE(g.wait_all(60s)) << g.log(nowhere);
+  EXPECT_EQ(g.exit_code(nowhere), app::kExitUsage) << g.log(nowhere);
+  EXPECT_NE(g.log(nowhere).find("--security '" + (dir / "nowhere").string() + "': no such folder"),
+            std::string::npos)
+      << g.log(nowhere);
+  EXPECT_FALSE(fs::exists(dir / "run_nowhere")) << "nothing was made";
+
   // make_security.sh: a complete folder is left alone; a partial one refused naming what is
   // missing.
   const std::string before = read_file(security_dir() / "plant_node/cert.pem");
