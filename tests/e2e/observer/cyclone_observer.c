@@ -4,7 +4,12 @@
  *
  *   cyclone_observer DOMAIN NAME DEPTH TIMEOUT_S TOPIC...
  *
- * TOPIC: DDS names of per-step or monitor topics ("rt/fahv/monitor/control").
+ * TOPIC: DDS names of per-step or monitor topics ("rt/fahv/monitor/control"),
+ * optionally NAME@PARTITION (read in that DDS partition). A TOPIC
+ * "write:NAME[@PARTITION]" of a control topic is written instead: bogus
+ * commands (Phi = 5, delta_e = -0.5 rad) every 10 ms whether matched or not,
+ * reported as {"written": N, "matched": M} (M: readers matched at most), as
+ * an intruder of another vendor would (the DDS-Security tests).
  * Ends once a PlantState with status != 0 arrived on every PlantState topic
  * read and 1 s passed without data, or after TIMEOUT_S (exit 1). Discovery is
  * loopback-only unicast (127.0.0.1, participant indices 0-31), as a flight's
@@ -25,6 +30,10 @@ enum kind { STATE, REFERENCE, CONTROL };
 
 struct topic_read {
   const char* name;
+  const char* partition;  /* NULL: the default partition */
+  int write;              /* a bogus-command writer instead of a reader */
+  long written;
+  uint32_t matched;
   enum kind kind;
   dds_entity_t reader;
   unsigned long long* steps;
@@ -79,7 +88,17 @@ int main(int argc, char** argv) {
   memset(reads, 0, sizeof reads);
   for (int i = 0; i < ntopics; ++i) {
     struct topic_read* r = &reads[i];
-    r->name = argv[5 + i];
+    char* arg = argv[5 + i];
+    if (strncmp(arg, "write:", 6) == 0) {
+      r->write = 1;
+      arg += 6;
+    }
+    char* at = strchr(arg, '@');
+    if (at != NULL) {
+      *at = '\0';
+      r->partition = at + 1;
+    }
+    r->name = arg;
     const dds_topic_descriptor_t* desc = NULL;
     if (strstr(r->name, "plant/state")) {
       r->kind = STATE;
@@ -100,7 +119,29 @@ int main(int argc, char** argv) {
               dds_strretcode(-topic));
       return 2;
     }
-    r->reader = dds_create_reader(participant, topic, rqos, NULL);
+    dds_entity_t parent = participant;
+    if (r->partition != NULL) {
+      dds_qos_t* gqos = dds_create_qos();
+      dds_qset_partition1(gqos, r->partition);
+      parent = r->write ? dds_create_publisher(participant, gqos, NULL)
+                        : dds_create_subscriber(participant, gqos, NULL);
+      dds_delete_qos(gqos);
+    }
+    if (r->write) {
+      if (r->kind != CONTROL) {
+        fprintf(stderr, "cyclone_observer: write: only control topics, not %s\n", r->name);
+        return 2;
+      }
+      r->reader = dds_create_writer(parent, topic, rqos, NULL);
+      if (r->reader < 0) {
+        fprintf(stderr, "cyclone_observer: dds_create_writer %s: %s\n", r->name,
+                dds_strretcode(-r->reader));
+        return 2;
+      }
+      r->steps = NULL;
+      continue;
+    }
+    r->reader = dds_create_reader(parent, topic, rqos, NULL);
     if (r->reader < 0) {
       fprintf(stderr, "cyclone_observer: dds_create_reader %s: %s\n", r->name,
               dds_strretcode(-r->reader));
@@ -111,12 +152,29 @@ int main(int argc, char** argv) {
   dds_delete_qos(rqos);
 
   const dds_time_t start = now();
-  dds_time_t last_data = 0;
+  dds_time_t last_data = 0, last_write = 0;
   int rc = 0;
+  fahv_msgs_msg_dds__Control_ bogus;
+  memset(&bogus, 0, sizeof bogus);
+  bogus.u[0] = 5.0;
+  bogus.u[1] = -0.5;
   for (;;) {
     int got_any = 0;
+    const int write_now = now() - last_write >= DDS_MSECS(10);
+    if (write_now) {
+      last_write = now();
+      ++bogus.step;
+    }
     for (int i = 0; i < ntopics; ++i) {
       struct topic_read* r = &reads[i];
+      if (r->write) {
+        dds_publication_matched_status_t st;
+        if (dds_get_publication_matched_status(r->reader, &st) == 0 &&
+            st.current_count > r->matched)
+          r->matched = st.current_count;
+        if (write_now && dds_write(r->reader, &bogus) == 0) ++r->written;
+        continue;
+      }
       for (;;) {
         void* samples[1] = {NULL};
         dds_sample_info_t info[1];
@@ -145,7 +203,7 @@ int main(int argc, char** argv) {
     if (got_any) last_data = now();
     int all_final = 1, any_state = 0;
     for (int i = 0; i < ntopics; ++i) {
-      if (reads[i].kind != STATE) continue;
+      if (reads[i].kind != STATE || reads[i].write) continue;
       any_state = 1;
       all_final = all_final && reads[i].final_seen;
     }
@@ -161,6 +219,11 @@ int main(int argc, char** argv) {
 
   printf("{\"topics\": {");
   for (int i = 0; i < ntopics; ++i) {
+    if (reads[i].write) {
+      printf("%s\"write:%s\": {\"written\": %ld, \"matched\": %u}", i ? ", " : "", reads[i].name,
+             reads[i].written, (unsigned)reads[i].matched);
+      continue;
+    }
     printf("%s\"%s\": {\"received\": %zu, \"steps\": [", i ? ", " : "", reads[i].name,
            reads[i].count);
     for (size_t k = 0; k < reads[i].count; ++k) printf("%s%llu", k ? "," : "", reads[i].steps[k]);

@@ -212,8 +212,11 @@ TEST(Security, ParticipantsWithoutAValidCertificateReceiveNothingAndCommandNothi
                     {"--lane", "observable", "--security", stranger_dir().string()})),
   };
 #ifdef CYCLONE_OBSERVER
-  const auto cyclone = g.start("cyclone", {CYCLONE_OBSERVER, "191", "cyclone_intruder", "10", "4",
-                                           "rt/fahv/monitor/plant/state", "rt/fahv/plant/state"});
+  const auto cyclone = g.start(
+      "cyclone",
+      {CYCLONE_OBSERVER, "191", "cyclone_intruder", "10", "4", "rt/fahv/monitor/plant/state",
+       "rt/fahv/plant/state", "fahv_lockstep/fahv/plant/state@fahv_lockstep.sec",
+       "write:fahv_lockstep/fahv/control@fahv_lockstep.sec", "write:rt/fahv/control@fahv.sec"});
 #endif
   ASSERT_TRUE(g.wait_all(120s)) << "the flight or a stray did not end";
   expect_finished(g, f, false);
@@ -233,9 +236,26 @@ TEST(Security, ParticipantsWithoutAValidCertificateReceiveNothingAndCommandNothi
   EXPECT_NE(clog.find("\"rt/fahv/monitor/plant/state\": {\"received\": 0,"), std::string::npos)
       << clog;
   EXPECT_NE(clog.find("\"rt/fahv/plant/state\": {\"received\": 0,"), std::string::npos) << clog;
-  std::printf("[ measured ] Cyclone DDS observer without certificate: %s\n",
+  EXPECT_NE(clog.find("\"fahv_lockstep/fahv/plant/state\": {\"received\": 0,"), std::string::npos)
+      << clog;
+  for (const std::string topic : {"fahv_lockstep/fahv/control", "rt/fahv/control"}) {
+    std::smatch m;
+    const std::regex re("\"write:" + topic + R"(": \{"written": (\d+), "matched": (\d+)\})");
+    ASSERT_TRUE(std::regex_search(clog, m, re)) << clog;
+    EXPECT_GT(std::stol(m[1]), 100) << topic;
+    EXPECT_EQ(std::stol(m[2]), 0) << topic << ": matched a reader of the flight";
+    attempts += std::stol(m[1]);
+    std::printf(
+        "[ measured ] Cyclone DDS writer of %s without certificate: written %s, matched %s\n",
+        topic.c_str(), m[1].str().c_str(), m[2].str().c_str());
+  }
+  std::printf("[ measured ] Cyclone DDS reader without certificate: %s\n",
               clog.find("\"received\": 0,") != std::string::npos ? "received 0" : "received >0");
 #endif
+  std::printf(
+      "[ measured ] control writes attempted by participants without a valid certificate: "
+      "%ld\n",
+      attempts);
   // Every command the strays sent was ignored: the flight is the plain one.
   EXPECT_TRUE(read_file(dir / "trace.csv") == plain_trace("6", 191))
       << "the secure flight's trace differs from the plain one";
