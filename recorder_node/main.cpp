@@ -40,8 +40,8 @@
 #include <vector>
 
 #include "fahv/app/command_line.hpp"
-#include "fahv/app/watchdog.hpp"
 #include "fahv/app/output_path.hpp"
+#include "fahv/app/watchdog.hpp"
 #include "fahv/recording/compression.hpp"
 #include "fahv/transport/network_cli.hpp"
 #include "fahv/transport/signals.hpp"
@@ -109,6 +109,13 @@ int main(int argc, char** argv) {
     // A folder, a missing folder or an existing file without --overwrite is a
     // usage error naming the option, before any topic is matched.
     fahv::app::require_writable_file("--out", options.out, options.mcap.overwrite);
+    // The security files, before the output file is created.
+    try {
+      fahv::transport::check_security_option(options.participant, fahv::transport::node::recorder);
+    } catch (const fahv::transport::SecurityError& e) {
+      std::fprintf(stderr, "recorder_node: usage error: %s\n", e.what());
+      return static_cast<int>(app::kExitUsage);
+    }
     std::optional<rn::Recorder> recorder;
     try {
       recorder.emplace(options);
