@@ -22,9 +22,9 @@ namespace tn = transport::node;
 namespace {
 
 // The steps, from the state of step `expected` on, until the plant's last one.
-void fly(app::Watchdog& watchdog, const PeerGuard& guard, transport::Reader<fahv_msgs::msg::PlantState>& state_reader,
-         ReferenceWindow& references, run::ControllerProcess& controller,
-         transport::Writer<fahv_msgs::msg::Control>& writer,
+void fly(app::Watchdog& watchdog, const PeerGuard& guard,
+         transport::Reader<fahv_msgs::msg::PlantState>& state_reader, ReferenceWindow& references,
+         run::ControllerProcess& controller, transport::Writer<fahv_msgs::msg::Control>& writer,
          ObserverFeeds<fahv_msgs::msg::ControlBatch>& observers,
          RescueFeed<fahv_msgs::msg::PlantStateBatch>& state_rescue, std::uint64_t num_steps,
          std::uint64_t& expected, std::uint64_t& states) {
@@ -84,8 +84,8 @@ void run_controller_node(const NodeCommon& c) {
   std::uint64_t expected = 0;  // controls sent
   std::uint64_t states = 0;    // plant states received
   try {
-    fly(watchdog, guard, state_reader, references, controller, writer, observers, state_rescue, cfg.loop.num_steps(), expected,
-        states);
+    fly(watchdog, guard, state_reader, references, controller, writer, observers, state_rescue,
+        cfg.loop.num_steps(), expected, states);
   } catch (const LockstepError& e) {
     if (e.exit_code() == app::kExitPeerLost) {
       // Nothing flown is lost: what this node holds goes to the recorder.

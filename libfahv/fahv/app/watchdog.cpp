@@ -47,8 +47,7 @@ std::int64_t Watchdog::now_ns() noexcept {
 
 void Watchdog::arm(std::chrono::milliseconds first_sample_allowance) noexcept {
   last_beat_ns_.store(now_ns());
-  allowance_until_ns_.store(now_ns() +
-                            std::chrono::nanoseconds(first_sample_allowance).count());
+  allowance_until_ns_.store(now_ns() + std::chrono::nanoseconds(first_sample_allowance).count());
   armed_.store(true);
 }
 

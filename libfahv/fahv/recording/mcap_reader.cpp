@@ -427,10 +427,9 @@ void McapReader::scan(bool build_summary, const std::function<void(const Message
     pos += kRecordPrefix + len;
   }
   if (pos == sizeof kMcapMagic) {
-    throw std::runtime_error(
-        "no complete record after the magic bytes (" +
-        (stop.empty() ? std::string("the file ends right after them") : stop) +
-        "): nothing to read");
+    throw std::runtime_error("no complete record after the magic bytes (" +
+                             (stop.empty() ? std::string("the file ends right after them") : stop) +
+                             "): nothing to read");
   }
   if (build_summary) {
     s.readable_bytes = pos;

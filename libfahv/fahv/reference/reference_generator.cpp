@@ -60,8 +60,10 @@ void ReferenceGenerator::make_linear_step(double h) {
     const Z want = derivative(z);
     const double err = (Az * z + bz - want).norm();
     if (!(err <= 1e-12 * (1.0 + want.norm()))) {
-      throw std::logic_error("ReferenceGenerator: the Case II linear form differs from the "
-                             "reference dynamics by " + std::to_string(err));
+      throw std::logic_error(
+          "ReferenceGenerator: the Case II linear form differs from the "
+          "reference dynamics by " +
+          std::to_string(err));
     }
   }
   const ZMatrix hA = h * Az;

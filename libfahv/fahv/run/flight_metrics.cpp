@@ -32,8 +32,8 @@ StepMetrics FlightMetrics::evaluate(const StateSample& xs, const ReferenceSample
   const control::Vector2 v = u + model::column_product(g.M, x) - model::column_product(g.G, r);
   // Eq. 8, psi = e_dot - Am e - B v with e_dot = x_dot - (Am xm + Bm r) (Eq. 4);
   // the Am xm terms cancel: psi = x_dot - Am x - Bm r - B v.
-  const model::State psi = x_dot - model::column_product(g.Am, x) -
-                           model::column_product(g.Bm, r) - model::column_product(g.B, v);
+  const model::State psi = x_dot - model::column_product(g.Am, x) - model::column_product(g.Bm, r) -
+                           model::column_product(g.B, v);
   StepMetrics m;
   m.psi_norm = (psi.array() / g.state_scale.array()).matrix().norm();
   m.e_norm = (e.array() / g.state_scale.array()).matrix().norm();

@@ -66,9 +66,9 @@ void EndpointCore::on_match(const rtps::GUID_t& remote, int current_count_change
   participant_->report_intruder(
       "intruder: a second " +
       std::string(is_reader_ ? "publisher of " : "subscriber on the lockstep lane of ") +
-      participant_->flight_topic_name(topic_of_lane_name(topic_name_)) + " in flight " + participant_->flight_id() +
-      ": " + participant_->describe_peer(by_age.back()) + "; the flight's " +
-      (is_reader_ ? "publisher" : "subscriber") + " is " +
+      participant_->flight_topic_name(topic_of_lane_name(topic_name_)) + " in flight " +
+      participant_->flight_id() + ": " + participant_->describe_peer(by_age.back()) +
+      "; the flight's " + (is_reader_ ? "publisher" : "subscriber") + " is " +
       participant_->describe_peer(by_age.front()) + "; stopping the flight");
 }
 

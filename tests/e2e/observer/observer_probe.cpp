@@ -15,6 +15,8 @@
 // use. Ends once a PlantState with status != 0 arrived on every PlantState topic
 // read and 1 s passed without data, or after --timeout (exit 1). Output:
 //   {"topics": {"rt/...": {"received": N, "steps": [k0, k1, ...]}}}
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -27,7 +29,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <memory>
 #include <mutex>
 #include <string>

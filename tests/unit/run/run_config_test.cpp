@@ -79,10 +79,10 @@ TEST(RunConfig, ErrorsNameFileKeyAndValue) {
   EXPECT_NE(error_with("control_period_s: 0.001", "control_period_s: 0")
                 .find("key 'loop.control_period_s' = '0': expected a number in [1e-05, 0.1] s"),
             std::string::npos);
-  EXPECT_NE(
-      error_with("name: asmc", "name: pid")
-          .find("key 'controller.name' = 'pid': expected a registered controller: asmc, asmc_integral, baseline"),
-      std::string::npos);
+  EXPECT_NE(error_with("name: asmc", "name: pid")
+                .find("key 'controller.name' = 'pid': expected a registered controller: asmc, "
+                      "asmc_integral, baseline"),
+            std::string::npos);
   EXPECT_NE(error_with("case: case1", "case: case3")
                 .find("key 'reference.case' = 'case3': expected one of: case1, case2"),
             std::string::npos);
