@@ -9,7 +9,6 @@
 #include "fahv/recording/msg_definition.hpp"
 
 namespace fahv::recording {
-namespace {
 
 std::string read_msg_file(const std::filesystem::path& idl_dir, const std::string& normalized) {
   const auto slash = normalized.find('/');
@@ -18,18 +17,16 @@ std::string read_msg_file(const std::filesystem::path& idl_dir, const std::strin
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw std::runtime_error("Cannot read the message definition '" + file.string() +
-                             "' of type '" + normalized + "'.");
+                             "' of type '" + msg_full_name(normalized) + "'.");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
 
-std::string full_name(const std::string& normalized) {
+std::string msg_full_name(const std::string& normalized) {
   const auto slash = normalized.find('/');
   return normalized.substr(0, slash) + "/msg/" + normalized.substr(slash + 1);
 }
-
-}  // namespace
 
 std::filesystem::path default_idl_dir() {
   return FAHV_IDL_DIR;
@@ -45,7 +42,7 @@ std::string build_ros2msg_schema(const std::filesystem::path& idl_dir, std::stri
   std::vector<std::string> order;
   // Depth-first over complex fields, in field order.
   auto visit = [&](auto&& self, const std::string& name, const std::string& text) -> void {
-    for (const auto& f : parse_msg(full_name(name), text).fields) {
+    for (const auto& f : parse_msg(msg_full_name(name), text).fields) {
       if (f.primitive != Primitive::none || !seen.insert(f.complex).second) continue;
       order.push_back(f.complex);
       self(self, f.complex, read_msg_file(idl_dir, f.complex));
@@ -54,7 +51,7 @@ std::string build_ros2msg_schema(const std::filesystem::path& idl_dir, std::stri
   visit(visit, root, out);
   for (const auto& dep : order) {
     if (!out.empty() && out.back() != '\n') out += '\n';
-    out += std::string(80, '=') + "\nMSG: " + full_name(dep) + "\n" + read_msg_file(idl_dir, dep);
+    out += std::string(80, '=') + "\nMSG: " + msg_full_name(dep) + "\n" + read_msg_file(idl_dir, dep);
   }
   return out;
 }

@@ -9,6 +9,12 @@
 
 namespace fahv::recording {
 
+/// "pkg/Type" -> "pkg/msg/Type".
+std::string msg_full_name(const std::string& normalized);
+/// The text of <idl_dir>/<pkg>/msg/<Type>.msg for `normalized` = "pkg/Type";
+/// throws std::runtime_error naming the file and the type.
+std::string read_msg_file(const std::filesystem::path& idl_dir, const std::string& normalized);
+
 // The repository's idl/ folder (compile definition FAHV_IDL_DIR).
 std::filesystem::path default_idl_dir();
 

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fahv/recording/msg_schema.hpp"
+
 namespace fahv::recording {
 namespace {
 
@@ -55,12 +57,6 @@ int primitive_id(Primitive p) {
   return 0;
 }
 
-// "pkg/Type" -> "pkg/msg/Type".
-std::string full_name(const std::string& normalized) {
-  const auto slash = normalized.find('/');
-  return normalized.substr(0, slash) + "/msg/" + normalized.substr(slash + 1);
-}
-
 void json_string(std::ostringstream& o, std::string_view s) {
   o << '"';
   for (const char c : s) {
@@ -104,13 +100,13 @@ void field_json(std::ostringstream& o, const FieldDef& f) {
   json_string(o, f.name);
   o << ", \"type\": {\"type_id\": " << id << ", \"capacity\": " << capacity
     << ", \"string_capacity\": " << string_capacity << ", \"nested_type_name\": ";
-  json_string(o, f.primitive == Primitive::none ? full_name(f.complex) : std::string());
+  json_string(o, f.primitive == Primitive::none ? msg_full_name(f.complex) : std::string());
   o << "}}";
 }
 
 void type_json(std::ostringstream& o, const MsgDef& def) {
   o << "{\"type_name\": ";
-  json_string(o, full_name(def.name));
+  json_string(o, msg_full_name(def.name));
   o << ", \"fields\": [";
   if (def.fields.empty()) {
     // rosidl gives an empty structure one placeholder member.
@@ -129,7 +125,7 @@ void type_json(std::ostringstream& o, const MsgDef& def) {
 const MsgDef& lookup(const std::map<std::string, MsgDef>& types, const std::string& name) {
   const auto it = types.find(name);
   if (it == types.end())
-    throw std::runtime_error("Cannot hash a type: the definition of '" + full_name(name) +
+    throw std::runtime_error("Cannot hash a type: the definition of '" + msg_full_name(name) +
                              "' is missing.");
   return it->second;
 }
@@ -142,18 +138,6 @@ void collect(const std::map<std::string, MsgDef>& types, const std::string& name
   }
 }
 
-std::string read_msg(const std::filesystem::path& idl_dir, const std::string& normalized) {
-  const auto slash = normalized.find('/');
-  const std::filesystem::path file =
-      idl_dir / normalized.substr(0, slash) / "msg" / (normalized.substr(slash + 1) + ".msg");
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw std::runtime_error("Cannot read the message definition '" + file.string() +
-                             "' of type '" + full_name(normalized) + "'.");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 }  // namespace
 
@@ -165,7 +149,7 @@ std::string type_description_json(const std::map<std::string, MsgDef>& types,
   // "pkg/Type" sorts like "pkg/msg/Type" within one package, but not across
   // packages whose names are prefixes of each other: sort the full names.
   std::set<std::string> by_full_name;
-  for (const auto& r : referenced) by_full_name.insert(full_name(r));
+  for (const auto& r : referenced) by_full_name.insert(msg_full_name(r));
   std::ostringstream o;
   o << "{\"type_description\": ";
   type_json(o, lookup(types, root));
@@ -187,7 +171,7 @@ std::string rihs01_hash(const std::map<std::string, MsgDef>& types, const std::s
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
   if (EVP_Digest(json.data(), json.size(), digest, &length, EVP_sha256(), nullptr) != 1)
-    throw std::runtime_error("SHA-256 failed while hashing the type '" + full_name(root) + "'.");
+    throw std::runtime_error("SHA-256 failed while hashing the type '" + msg_full_name(root) + "'.");
   std::string out = "RIHS01_";
   char hex[3];
   for (unsigned int i = 0; i < length; ++i) {
@@ -202,7 +186,7 @@ std::string rihs01_hash_from_idl(const std::filesystem::path& idl_dir, std::stri
   std::map<std::string, MsgDef> types;
   auto load = [&](auto&& self, const std::string& name) -> void {
     if (types.count(name)) return;
-    MsgDef def = parse_msg(full_name(name), read_msg(idl_dir, name));
+    MsgDef def = parse_msg(msg_full_name(name), read_msg_file(idl_dir, name));
     def.name = name;
     const auto fields = def.fields;
     types.emplace(name, std::move(def));
