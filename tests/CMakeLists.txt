@@ -3,9 +3,11 @@
 # processes over DDS). Each multi-process test gets its own DDS domain id.
 include(GoogleTest)
 
-# fahv_add_gtest(name SOURCES ... DEPS ... LABEL unit|integration|e2e [TIMEOUT s])
+# fahv_add_gtest(name SOURCES ... DEPS ... LABEL unit|integration|e2e [TIMEOUT s] [SERIAL])
+# SERIAL: ctest runs these tests alone (CPU-heavy flights that a parallel
+# neighbour on 2 cores would starve).
 function(fahv_add_gtest name)
-  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
   if(NOT ARG_LABEL)
     set(ARG_LABEL unit)
   endif()
@@ -25,8 +27,12 @@ function(fahv_add_gtest name)
     # ASan reports it in every test that uses Fast DDS. Only that check is off.
     set(env ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
   endif()
+  set(serial "")
+  if(ARG_SERIAL)
+    set(serial RUN_SERIAL TRUE)
+  endif()
   gtest_discover_tests(${name}
-    PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT} ${env}
+    PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT} ${env} ${serial}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -51,7 +51,8 @@ std::string build_ros2msg_schema(const std::filesystem::path& idl_dir, std::stri
   visit(visit, root, out);
   for (const auto& dep : order) {
     if (!out.empty() && out.back() != '\n') out += '\n';
-    out += std::string(80, '=') + "\nMSG: " + msg_full_name(dep) + "\n" + read_msg_file(idl_dir, dep);
+    out +=
+        std::string(80, '=') + "\nMSG: " + msg_full_name(dep) + "\n" + read_msg_file(idl_dir, dep);
   }
   return out;
 }

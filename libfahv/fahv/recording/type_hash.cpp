@@ -138,7 +138,6 @@ void collect(const std::map<std::string, MsgDef>& types, const std::string& name
   }
 }
 
-
 }  // namespace
 
 std::string type_description_json(const std::map<std::string, MsgDef>& types,
@@ -171,7 +170,8 @@ std::string rihs01_hash(const std::map<std::string, MsgDef>& types, const std::s
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
   if (EVP_Digest(json.data(), json.size(), digest, &length, EVP_sha256(), nullptr) != 1)
-    throw std::runtime_error("SHA-256 failed while hashing the type '" + msg_full_name(root) + "'.");
+    throw std::runtime_error("SHA-256 failed while hashing the type '" + msg_full_name(root) +
+                             "'.");
   std::string out = "RIHS01_";
   char hex[3];
   for (unsigned int i = 0; i < length; ++i) {

@@ -61,7 +61,11 @@ Flight start_flight(ProcessGroup& g, const fs::path& dir, int domain, const std:
                     bool secure, bool with_recorder) {
   Flight f;
   f.dir = dir;
-  std::vector<std::string> common = {"--config",    write_sim_config(dir).string(),
+  // Encryption makes a step about 3x dearer: a 5 s peer timeout keeps a busy
+  // 2-core machine from ending a flight these tests need whole (the values do
+  // not depend on it).
+  const auto config = write_sim_config(dir, {{"peer_timeout_s: 1.5", "peer_timeout_s: 5.0"}});
+  std::vector<std::string> common = {"--config",    config.string(),
                                      "--gains",     shared_gains().string(),
                                      "--domain",    std::to_string(domain),
                                      "--flight-id", "sec",
