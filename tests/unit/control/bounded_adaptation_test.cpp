@@ -9,6 +9,7 @@
 #include "fahv/control/adaptive_law.hpp"
 #include "fahv/control/asmc/asmc_controller.hpp"
 #include "fahv/control/asmc_integral/asmc_integral_controller.hpp"
+#include "synthetic_gains.hpp"
 
 namespace fahv::control {
 namespace {
@@ -21,29 +22,8 @@ using Leakage = AdaptationSettings::Leakage;
 gains::Gains test_gains() {
   std::mt19937 rng(11);
   std::normal_distribution<double> n(0.0, 1.0);
-  gains::Gains g;
-  g.x_trim = State::Zero();
-  g.x_trim(kH) = 85000;
-  g.x_trim(kV) = 7700;
-  g.u_trim = Input(0.27, 0.21);
-  for (int i = 0; i < 9; ++i)
-    for (int j = 0; j < 9; ++j) g.A(i, j) = 0.1 * n(rng);
-  for (int i = 0; i < 9; ++i)
-    for (int j = 0; j < 2; ++j) g.B(i, j) = n(rng);
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 9; ++j) g.M(i, j) = 0.2 * n(rng);
+  gains::Gains g = testing::synthetic_gains(rng, n);
   g.C = output_matrix();
-  g.G << 1.0, 0.1, -0.2, 0.5;
-  g.Am = g.A - g.B * g.M;
-  g.Bm = g.B * g.G;
-  g.P = StateMatrix::Identity();
-  g.S = g.B.transpose();
-  g.SB_inv = (g.S * g.B).inverse();
-  g.SB_inv_S_Am = g.SB_inv * g.S * g.Am;
-  g.state_scale = State::Constant(2.0);
-  g.S_norm = (g.S * g.state_scale.asDiagonal()).operatorNorm();
-  g.q = 3.0;
-  g.delta = 0.05;
   gains::IntegralGains ig;
   ig.integral_scale = gains::IntegralVector(20.0, 40.0);
   gains::AugMatrix Abar = gains::AugMatrix::Zero();

@@ -5,6 +5,7 @@
 
 #include "fahv/control/asmc/asmc_controller.hpp"
 #include "fahv/control/registry.hpp"
+#include "synthetic_gains.hpp"
 
 namespace fahv::control {
 namespace {
@@ -15,29 +16,7 @@ using namespace fahv::model;
 gains::Gains test_gains() {
   std::mt19937 rng(7);
   std::normal_distribution<double> n(0.0, 1.0);
-  gains::Gains g;
-  g.x_trim = State::Zero();
-  g.x_trim(kH) = 85000;
-  g.x_trim(kV) = 7700;
-  g.u_trim = Input(0.27, 0.21);
-  for (int i = 0; i < 9; ++i)
-    for (int j = 0; j < 9; ++j) g.A(i, j) = 0.1 * n(rng);
-  for (int i = 0; i < 9; ++i)
-    for (int j = 0; j < 2; ++j) g.B(i, j) = n(rng);
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 9; ++j) g.M(i, j) = 0.2 * n(rng);
-  g.G << 1.0, 0.1, -0.2, 0.5;
-  g.Am = g.A - g.B * g.M;
-  g.Bm = g.B * g.G;
-  g.P = StateMatrix::Identity();
-  g.S = g.B.transpose();
-  g.SB_inv = (g.S * g.B).inverse();
-  g.SB_inv_S_Am = g.SB_inv * g.S * g.Am;
-  g.state_scale = State::Constant(2.0);
-  g.S_norm = (g.S * g.state_scale.asDiagonal()).operatorNorm();
-  g.q = 3.0;
-  g.delta = 0.05;
-  return g;
+  return testing::synthetic_gains(rng, n);
 }
 
 ControllerInput test_input(const gains::Gains& g, double offset) {
