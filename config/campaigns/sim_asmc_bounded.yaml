@@ -92,4 +92,5 @@ controller:
   asmc_integral:
     integral_of: x_minus_r   # x_minus_r (zeta_dot = C x - r) | x_minus_xm (C (x - xm))
     anti_windup: true        # with saturation on: no integration while a limit clips u
-    adaptation: {leakage: sigma, sigma_1_s: 0.01, rho_hat_max: 4.0}
+    adaptation: {leakage: sigma, sigma_1_s: 0.01, rho_hat_max: 3.0}
+    reaching_gain_1_s: 20.0  # 1/s. lambda of the linear reaching term -(S B)^-1 lambda s

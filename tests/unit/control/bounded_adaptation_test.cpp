@@ -164,7 +164,8 @@ TEST(AsmcIntegral, LawOnTheAugmentedErrorAndItsIntegrals) {
   EXPECT_TRUE(o0.s.isApprox(ig.S * ea, 1e-14));
   const Input expected = g.u_trim - g.M * (in.x - g.x_trim) +
                          g.G * (in.r - Vector2(g.x_trim(kV), g.x_trim(kH))) - ig.K * ea -
-                         ig.SB_inv_S_Am * ea;
+                         ig.SB_inv_S_Am * ea -
+                         AsmcIntegralController::kDefaultReachingGain * (ig.SB_inv * ig.S * ea);
   EXPECT_TRUE(o0.u.isApprox(expected, 1e-12));
   EXPECT_TRUE(c.zeta().isApprox(1e-3 * Vector2(e(kV), e(kH)), 1e-14));  // zeta_dot = C e
   // Second step: s includes zeta; rho_hat > 0 switches against s.
@@ -180,6 +181,35 @@ TEST(AsmcIntegral, LawOnTheAugmentedErrorAndItsIntegrals) {
   cr.compute(in);
   const Vector2 y(in.x(kV), in.x(kH));
   EXPECT_TRUE(cr.zeta().isApprox(1e-3 * (y - in.r), 1e-14));
+}
+
+// On the design model (psi = 0) with rho_hat = 0, the law makes s_dot = -lambda s:
+// s_dot = S (Am_a e_a + Bbar w), w = u minus its model-following part -M x + G r - K e_a.
+TEST(AsmcIntegral, ReachingTermMakesTheSurfaceDecayAtLambda) {
+  const auto g = test_gains();
+  const auto& ig = *g.integral;
+  const auto in = test_input(g);
+  for (const double lambda : {0.0, 20.0, 150.0}) {
+    AsmcIntegralController c;
+    c.configure(g, settings_with("q: 0.0\nreaching_gain_1_s: " + std::to_string(lambda) + "\n"));
+    EXPECT_EQ(c.reaching_gain(), lambda);
+    c.compute(in);  // a first step, so that zeta is not zero
+    gains::AugVector ea;
+    ea << in.x - in.xm, c.zeta();
+    const auto o = c.compute(in);
+    EXPECT_EQ(o.rho_hat, 0.0);
+    const Input model_following = g.u_trim - g.M * (in.x - g.x_trim) +
+                                  g.G * (in.r - Vector2(g.x_trim(kV), g.x_trim(kH))) - ig.K * ea;
+    gains::AugInputMatrix Bbar = gains::AugInputMatrix::Zero();
+    Bbar.topRows<9>() = g.B;
+    const Vector2 s = ig.S * ea;
+    const Vector2 s_dot = ig.S * (ig.Am * ea + Bbar * (o.u - model_following));
+    EXPECT_LT((s_dot + lambda * s).norm(), 1e-9 * (1.0 + lambda) * s.norm()) << "lambda " << lambda;
+  }
+  AsmcIntegralController c;
+  EXPECT_THROW(c.configure(g, settings_with("reaching_gain_1_s: -1.0\n")), config::ConfigError);
+  c.configure(g, settings_with(""));
+  EXPECT_EQ(c.reaching_gain(), AsmcIntegralController::kDefaultReachingGain);
 }
 
 TEST(AsmcIntegral, DefaultAdaptationIsBoundedAndSettingsAreStrict) {

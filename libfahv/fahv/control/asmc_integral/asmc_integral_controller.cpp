@@ -6,7 +6,7 @@ AdaptationSettings AsmcIntegralController::default_adaptation() {
   AdaptationSettings a;
   a.leakage = AdaptationSettings::Leakage::sigma;
   a.sigma_1_s = 0.01;
-  a.rho_hat_max = 4.0;
+  a.rho_hat_max = 3.0;
   return a;
 }
 
@@ -22,11 +22,14 @@ void AsmcIntegralController::configure(const gains::Gains& gains,
   settings_ = settings;
   q_ = ig_.q;
   delta_ = ig_.delta;
+  lambda_ = kDefaultReachingGain;
   integral_of_ = IntegralOf::x_minus_r;  // measured: half the max |h - h_ref| (study §7)
   anti_windup_ = true;
   if (settings.own) {
     q_ = settings.own->in_range_or("q", q_, 0.0, 1e6, "(adaptive gain)");
     delta_ = settings.own->in_range_or("delta", delta_, 1e-9, 1e6, "(boundary layer)");
+    lambda_ = settings.own->in_range_or("reaching_gain_1_s", lambda_, 0.0, 1e3,
+                                        "1/s (linear reaching term -lambda s)");
     if (settings.own->has("integral_of")) {
       integral_of_ =
           settings.own->choice("integral_of", {"x_minus_r", "x_minus_xm"}) == "x_minus_xm"
@@ -54,7 +57,9 @@ ControllerOutput AsmcIntegralController::compute(const ControllerInput& in) {
   // Model following (Eq. 24's linear part) on the augmented error model.
   const model::Input u_lin = -g.M * x_dev + g.G * r_dev - ig_.K * e_a - ig_.SB_inv_S_Am * e_a;
   const model::Input u_sw = -ig_.SB_inv * (ig_.S_norm * e_norm * rho_hat_ / (s_norm + delta_)) * s;
-  const model::Input u_unsat = g.u_trim + u_lin + u_sw;
+  // Linear reaching term: s_dot = ... - lambda s, whatever rho_hat and ||e|| are.
+  const model::Input u_reach = -lambda_ * (ig_.SB_inv * s);
+  const model::Input u_unsat = g.u_trim + u_lin + u_reach + u_sw;
   ControllerOutput out;
   out.u = settings_.saturation.apply(u_unsat);
   out.s = s;

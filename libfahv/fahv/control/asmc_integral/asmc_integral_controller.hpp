@@ -4,7 +4,7 @@
 //   e = x - xm,  zeta_dot = C x - r   (integral_of: x_minus_r, the default)
 //                zeta_dot = C e       (integral_of: x_minus_xm, the design model's)
 //   e_a = [e; zeta],  s = S e_a
-//   u = -M x + G r - K e_a - (S Bbar)^-1 S Am_a e_a
+//   u = -M x + G r - K e_a - (S Bbar)^-1 (S Am_a e_a + lambda s)
 //       - (S Bbar)^-1 ||S|| ||e|| rho_hat s / (||s|| + delta)
 //   d(rho_hat)/dt = q ||s|| ||S|| ||e||  (bounded adaptation, adaptive_law.hpp)
 //
@@ -14,6 +14,11 @@
 // bound Theorem 1 needs). Any steady state has C x = r (x - r) or C e = 0 (x - xm).
 // With x - r, zeta_dot = C e + (C xm - r): the reference model's lag enters as a
 // known, decaying input; the plant then leads xm and max |h - h_ref| halves.
+// The linear reaching term lambda s (reaching_gain_1_s, 20 1/s by default) makes
+// s_dot = -lambda s - ||S|| ||e|| rho_hat s / (||s|| + delta) + S psi: without it
+// the only pull towards s = 0 is the switching term, which is weak inside the
+// boundary layer, and the box's draws kept a +-2 ft, 12 s limit cycle there
+// (closed-loop study §7.8). It only adds -lambda ||s||^2 to the Lyapunov rate.
 // Anti-windup (conditional integration): when controller.saturation is on and a
 // limit clips u_k, neither zeta nor rho_hat is advanced over that period.
 // zeta and rho_hat are advanced by forward Euler after u_k is computed.
@@ -38,8 +43,11 @@ class AsmcIntegralController final : public Controller {
   const AdaptationSettings& adaptation() const { return adaptation_; }
 
   /// The adaptation asmc_integral uses when its settings do not say otherwise
-  /// (sigma-modification, sigma 0.01 1/s, rho_hat_max 4: config/sim.yaml's values).
+  /// (sigma-modification, sigma 0.01 1/s, rho_hat_max 3: config/sim.yaml's values).
   static AdaptationSettings default_adaptation();
+  /// lambda of the linear reaching term when the settings do not give one, 1/s.
+  static constexpr double kDefaultReachingGain = 20.0;
+  double reaching_gain() const { return lambda_; }
 
  private:
   gains::Gains gains_;
@@ -47,6 +55,7 @@ class AsmcIntegralController final : public Controller {
   ControllerSettings settings_;
   double q_ = 0.0;
   double delta_ = 0.0;
+  double lambda_ = 0.0;
   IntegralOf integral_of_ = IntegralOf::x_minus_r;
   bool anti_windup_ = true;
   AdaptationSettings adaptation_;
