@@ -10,7 +10,8 @@
 # (SIGSTOP mid-flight), lockstep_reader (a reader joins the lockstep lane of
 # the flight and leaves after 1 s), second_controller (a second publisher of
 # /fahv/control in the flight), slow_observer (an observer taking 5 ms per
-# sample; the time is from the plant's end to the last node's exit).
+# sample; the time is from the plant's summary, written when the flight's last
+# step is done and before any DDS entity is deleted, to the last node's exit).
 # Time to stop: from the fault to the exit of the flight's last node.
 set -uo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -81,8 +82,8 @@ for fault in $faults; do
         t0=$(ms)
         "$stray" --domain "$domain" --role "$role" --name "$name" --flight-id "ft$k" --duration 1 > "$dir/stray.log" 2>&1 &
         spid=$! ;;
-      slow_observer)
-        while any_alive "$plant_pid"; do sleep 0.01; done
+      slow_observer)  # from the plant's results (written before its teardown) on
+        while [[ ! -s "$run/summary.json" ]] && any_alive "$plant_pid"; do sleep 0.01; done
         t0=$(ms) ;;
     esac
     while any_alive "${flight[@]}" && (($(ms) - t0 < 30000)); do sleep 0.01; done

@@ -21,6 +21,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "fahv/lockstep/message_conversion.hpp"
@@ -98,6 +99,10 @@ int main(int argc, char** argv) {
                              std::this_thread::sleep_for(delay);
                            });
       while (running()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      // Deleting a reader whose listener is asleep in a callback aborts inside
+      // Fast DDS 2.9; a slow observer just leaves, as a killed one would.
+      report();
+      std::_Exit(0);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fahv_stray_participant: refused: %s\n", e.what());

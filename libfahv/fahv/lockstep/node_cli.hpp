@@ -38,8 +38,11 @@ int run_node_main(const std::string& node, const std::function<int()>& body);
 
 /// The watchdog of a lockstep node's loop (app/watchdog.hpp): stall timeout
 /// = the peer timeout plus half a second (a silent peer is reported by the
-/// peer guard first), teardown grace kTeardownGrace.
-inline constexpr std::chrono::milliseconds kTeardownGrace{3000};
+/// peer guard first), teardown grace kTeardownGrace: the acknowledgement
+/// budget below plus half a second for deleting the DDS entities, so that a
+/// flight held by a slow observer still ends within 3 s of its last step
+/// (measured: with 3 s, the plant left 2.9-3.0 s after its summary).
+inline constexpr std::chrono::milliseconds kTeardownGrace{2000};
 app::Watchdog make_node_watchdog(const std::string& node, const NodeCommon& common);
 
 /// At the end of a run, the waits for the readers' acknowledgements of the

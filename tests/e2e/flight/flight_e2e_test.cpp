@@ -244,12 +244,22 @@ TEST(FlightFaults, SlowObserverAtShutdownHoldsNoNodePast3s) {
   const auto stray = g.start(
       "stray", {bin("tests/support/fahv_stray_participant"), "--domain", "226", "--role",
                 "slow-observer", "--delay-ms", "5", "--flight-id", "golf", "--duration", "60"});
-  ASSERT_TRUE(g[f.plant].wait_for(60s).has_value());
+  // From the plant's results (written once the last step is flown, before any
+  // DDS entity is deleted) to the exit of every node, the plant included.
+  const auto deadline = Clock::now() + 60s;
+  for (;;) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(f.dir / "summary.json", ec);
+    if ((!ec && size > 0) || Clock::now() > deadline) break;
+    std::this_thread::sleep_for(5ms);
+  }
   const auto t0 = Clock::now();
+  g[f.plant].wait_for(10s);
   g[f.reference].wait_for(10s);
   g[f.controller].wait_for(10s);
   const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
-  EXPECT_LT(dt, 3.0) << "the nodes took " << dt << " s to leave after the plant";
+  EXPECT_LT(dt, 3.0) << "the nodes took " << dt << " s to leave after the plant's summary";
+  EXPECT_EQ(g.exit_code(f.plant), 0) << g.log(f.plant);
   EXPECT_EQ(g.exit_code(f.reference), 0) << g.log(f.reference);
   EXPECT_EQ(g.exit_code(f.controller), 0) << g.log(f.controller);
   g.kill(stray, SIGTERM);
