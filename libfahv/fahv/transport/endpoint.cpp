@@ -273,7 +273,7 @@ bool wait_for_peers(std::string_view node_name, const std::vector<PeerNeed>& nee
       message +=
           std::string(message.empty() ? "" : "; ") +
           (need.endpoint->is_reader() ? "no publisher matched on " : "no subscriber matched on ") +
-          need.endpoint->topic_name() + " (missing: " + join(missing) + ")";
+          need.endpoint->dds_topic_name() + " (missing: " + join(missing) + ")";
     }
     if (message.empty()) return true;
     if (stop_requested()) return false;

@@ -110,6 +110,11 @@ class Endpoint {
  public:
   virtual ~Endpoint() = default;
   const std::string& topic_name() const { return core().topic_name(); }
+  // The DDS name it really uses: topic_name(), or its name in the flight's
+  // namespace with --namespaced (for messages).
+  std::string dds_topic_name() const {
+    return core().participant().flight_topic_name(core().topic_name());
+  }
   bool is_reader() const { return core().is_reader(); }
   // Number of matched remote writers (reader) / readers (writer).
   std::size_t matched_count() const { return core().matched_count(); }

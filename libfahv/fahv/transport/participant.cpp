@@ -245,10 +245,7 @@ void ParticipantCore::create_lanes() {
 }
 
 std::string ParticipantCore::flight_topic_name(std::string_view dds_name) const {
-  if (!namespaced_ || !find_topic(dds_name)) return std::string(dds_name);
-  if (dds_name == topic::clock.dds_name) return "rt/fahv/" + flight_id_ + "/clock";
-  // "rt/fahv/X" -> "rt/fahv/<flight>/X"
-  return "rt/fahv/" + flight_id_ + std::string(dds_name.substr(std::string_view("rt/fahv").size()));
+  return namespaced_ ? namespaced_topic_name(dds_name, flight_id_) : std::string(dds_name);
 }
 
 std::string ParticipantCore::foreign_note(const PeerIdentity& identity) {

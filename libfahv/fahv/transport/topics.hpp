@@ -153,6 +153,28 @@ constexpr std::optional<TopicInfo> find_topic(std::string_view name) {
   return std::nullopt;
 }
 
+// Whether `dds_name` is one of a flight's own observable topics: the per-step
+// topics and /clock, their batch feeds and their monitor topics. These are the
+// names --namespaced moves under the flight's ROS 2 namespace (participant.hpp);
+// lockstep-lane names and other programs' topics are not.
+constexpr bool is_flight_topic(std::string_view dds_name) {
+  if (find_topic(dds_name) && find_topic(dds_name)->dds_name == dds_name) return true;
+  for (const topic::MonitorFeed& f : topic::monitor_feeds) {
+    if (f.monitor.dds_name == dds_name) return true;
+  }
+  return false;
+}
+
+// The DDS name of `dds_name` in the ROS 2 namespace /fahv/<flight_id>:
+// "rt/fahv/X" -> "rt/fahv/<flight_id>/X", "rt/clock" -> "rt/fahv/<flight_id>/clock"
+// for a flight topic (is_flight_topic); any other name unchanged.
+inline std::string namespaced_topic_name(std::string_view dds_name, std::string_view flight_id) {
+  constexpr std::string_view kRoot = "rt/fahv";
+  if (!is_flight_topic(dds_name)) return std::string(dds_name);
+  if (dds_name == topic::clock.dds_name) return std::string(kRoot) + "/" + std::string(flight_id) + "/clock";
+  return std::string(kRoot) + "/" + std::string(flight_id) + std::string(dds_name.substr(kRoot.size()));
+}
+
 // The DDS name of a topic given by its ROS name ("/fahv/x" or "fahv/x" ->
 // "rt/fahv/x", ROS 2's "rt" prefix for topics); a DDS name is returned
 // unchanged. For any topic, not only those of the table above.

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <csignal>
 #include <cstddef>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "fahv/lockstep/message_conversion.hpp"
@@ -59,6 +61,40 @@ TEST(TransportTopics, NameMappingOfAnyTopicAgreesWithTheTable) {
   EXPECT_EQ(dds_name_of("extra"), "rt/extra");
   EXPECT_EQ(ros_name_of("rt/extra"), "/extra");
   EXPECT_EQ(ros_name_of("plain_dds_name"), "plain_dds_name");
+}
+
+// --namespaced: every observable topic of a flight moves under /fahv/<flight>,
+// the monitor topics too (two namespaced flights once shared
+// rt/fahv/monitor/...), and nothing else moves.
+TEST(TransportTopics, NamespacedFlightMovesEveryOneOfItsObservableTopics) {
+  std::vector<TopicInfo> own(topic::all.begin(), topic::all.end());
+  for (const auto& f : topic::batch_feeds) own.push_back(f.batch);
+  for (const auto& f : topic::monitor_feeds) own.push_back(f.monitor);
+  ASSERT_EQ(own.size(), 10u);
+  std::set<std::string> alpha, bravo;
+  for (const TopicInfo& t : own) {
+    EXPECT_TRUE(is_flight_topic(t.dds_name)) << t.dds_name;
+    EXPECT_FALSE(is_flight_topic(t.ros_name)) << t.ros_name << ": a DDS name is expected";
+    const std::string a = namespaced_topic_name(t.dds_name, "alpha");
+    EXPECT_TRUE(a.starts_with("rt/fahv/alpha/")) << a;
+    alpha.insert(a);
+    bravo.insert(namespaced_topic_name(t.dds_name, "bravo"));
+  }
+  EXPECT_EQ(alpha.size(), own.size());
+  for (const std::string& b : bravo) EXPECT_EQ(alpha.count(b), 0u) << b;
+  EXPECT_EQ(namespaced_topic_name("rt/fahv/plant/state", "alpha"), "rt/fahv/alpha/plant/state");
+  EXPECT_EQ(namespaced_topic_name("rt/clock", "alpha"), "rt/fahv/alpha/clock");
+  EXPECT_EQ(namespaced_topic_name("rt/fahv/_batch/control", "f1"), "rt/fahv/f1/_batch/control");
+  EXPECT_EQ(namespaced_topic_name("rt/fahv/monitor/reference", "f1"),
+            "rt/fahv/f1/monitor/reference");
+  // Lockstep-lane names (partitioned by flight, never seen by ROS 2) and
+  // other programs' topics keep their names.
+  for (const std::string& name :
+       {lane_topic_name(topic::plant_state.dds_name, Lane::lockstep), std::string("rt/other/x"),
+        std::string("rt/fahv/alpha/plant/state"), std::string("ros_discovery_info")}) {
+    EXPECT_FALSE(is_flight_topic(name)) << name;
+    EXPECT_EQ(namespaced_topic_name(name, "alpha"), name);
+  }
 }
 
 TEST(TransportTopics, LockstepLaneNamesAreOffTheRosNamesAndMapBack) {
