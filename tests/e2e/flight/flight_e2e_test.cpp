@@ -2,16 +2,22 @@
 // hijack, that never collide, that never hang), with the real node programs:
 // loopback only by default (ss), two flights on one domain, intruders of the
 // same flight, a lockstep-lane reader that leaves, a slow observer at
-// shutdown. DDS domains 220-226.
+// shutdown, two --namespaced flights read by ROS 2-style observers. DDS
+// domains 216 and 220-227.
 #include <gtest/gtest.h>
 #include <signal.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <map>
 #include <regex>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "../../integration/recording/mini_json.hpp"
 #include "fahv/app/exit_codes.hpp"
 #include "fahv/run/trace.hpp"
 #include "lockstep_run.hpp"
@@ -33,7 +39,8 @@ std::string run_command(const std::string& cmd) {
 }
 
 // A flight of the three nodes (and optionally the recorder) in `g`, started
-// now; the plant writes trace.csv and summary.json into `dir`.
+// now; the plant writes trace.csv and summary.json into `dir`. `extra` goes to
+// the three nodes, `net` (flight and network options) to every program.
 struct Flight {
   std::size_t plant = 0, reference = 0, controller = 0, recorder = 0;
   bool with_recorder = false;
@@ -42,7 +49,8 @@ struct Flight {
 
 Flight start_flight(ProcessGroup& g, const std::filesystem::path& dir, int domain,
                     const std::string& flight_id, const std::vector<std::string>& extra,
-                    bool with_recorder, const std::string& tag = "") {
+                    bool with_recorder, const std::string& tag = "",
+                    const std::vector<std::string>& net = {}) {
   Flight f;
   f.dir = dir;
   f.with_recorder = with_recorder;
@@ -51,6 +59,7 @@ Flight start_flight(ProcessGroup& g, const std::filesystem::path& dir, int domai
                                      "--gains",  shared_gains().string(),
                                      "--domain", std::to_string(domain)};
   if (!flight_id.empty()) common.insert(common.end(), {"--flight-id", flight_id});
+  common.insert(common.end(), net.begin(), net.end());
   common.insert(common.end(), extra.begin(), extra.end());
   if (with_recorder) common.emplace_back("--with-recorder");
   auto with = [&](const std::string& exe, std::vector<std::string> more) {
@@ -64,6 +73,7 @@ Flight start_flight(ProcessGroup& g, const std::filesystem::path& dir, int domai
                                     std::to_string(domain), "--out",
                                     (dir / "recording.mcap").string()};
     if (!flight_id.empty()) rec.insert(rec.end(), {"--flight-id", flight_id});
+    rec.insert(rec.end(), net.begin(), net.end());
     f.recorder = g.start(tag + "recorder_node", rec);
   }
   f.reference = g.start(tag + "reference_node", with("reference_node/reference_node", {}));
@@ -157,6 +167,125 @@ TEST(FlightIsolation, TwoFlightsOnOneDomainBothFinishAsAloneAndRecordOnlyTheirOw
     ProcessGroup g(dir);
     start_flight(g, dir / "b_alone", 222, "bravo", b_args, false, "b_alone_");
     ASSERT_TRUE(g.wait_all(120s));
+  }
+  const std::string a = read_file(dir / "a" / "trace.csv");
+  const std::string b = read_file(dir / "b" / "trace.csv");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == read_file(dir / "a_alone" / "trace.csv")) << "flight a differs from a alone";
+  EXPECT_TRUE(b == read_file(dir / "b_alone" / "trace.csv")) << "flight b differs from b alone";
+  EXPECT_FALSE(a == b);
+}
+
+// The observer_probe's JSON line from its log.
+recording::testing::Json probe_result(const std::string& log) {
+  const auto at = log.rfind("{\"topics\"");
+  if (at == std::string::npos) throw std::runtime_error("no probe output in:\n" + log);
+  return recording::testing::JsonParser(log.substr(at, log.find('\n', at) - at)).parse();
+}
+
+std::vector<std::uint64_t> probe_steps(const recording::testing::Json& topic) {
+  std::vector<std::uint64_t> out;
+  for (const auto& s : topic["steps"].items) out.push_back(static_cast<std::uint64_t>(s.number()));
+  return out;
+}
+
+// "alpha=3001 bravo=2" from a probe topic's samples by the writer's flight.
+std::string by_flight(const recording::testing::Json& topic) {
+  std::string out;
+  for (const auto& [flight, n] : topic["flights"].fields)
+    out += (out.empty() ? "" : " ") + flight + "=" + n.text;
+  return out;
+}
+
+// Two flights with --namespaced on one domain (216), each read by a ROS 2-style
+// observer (default reader QoS: reliable, keep last 10, no partition) on its
+// own namespace, /fahv/<flight>/..., and on the plain /fahv/... names.
+TEST(FlightIsolation, TwoNamespacedFlightsEachSeenByAnObserverOnlyInItsOwnNamespace) {
+  const auto dir = fresh_dir("flight_namespaced");
+  for (const char* d : {"a", "b", "a_alone", "b_alone"})
+    std::filesystem::create_directories(dir / d);
+  const std::vector<std::string> net = {"--namespaced"};
+  const std::vector<std::string> a_args = {"--case", "case1", "--horizon", "3"};
+  const std::vector<std::string> b_args = {"--case", "case2", "--horizon", "2"};
+  const std::map<std::string, std::uint64_t> last_step = {{"alpha", 3000}, {"bravo", 2000}};
+  auto with = [](std::vector<std::string> v, std::initializer_list<std::string> more) {
+    v.insert(v.end(), more);
+    return v;
+  };
+  // An observer of one namespace (which every node waits for: --wait-for), also
+  // watching the plain names, where a namespaced flight must publish nothing.
+  auto probe_argv = [](const std::string& flight) {
+    const std::string ns = "rt/fahv/" + flight + "/";
+    return std::vector<std::string>{
+        PROBE,           "--domain", "216", "--name", "probe_" + flight, "--depth", "10",
+        "--timeout",     "120",      "--watch", "rt/fahv/plant/state", "--watch",
+        "rt/fahv/monitor/plant/state", ns + "plant/state", ns + "monitor/plant/state",
+        ns + "monitor/reference", ns + "monitor/control"};
+  };
+  {
+    ProcessGroup g(dir);
+    const auto probe_a = g.start("probe_alpha", probe_argv("alpha"));
+    const auto probe_b = g.start("probe_bravo", probe_argv("bravo"));
+    const Flight a = start_flight(g, dir / "a", 216, "alpha",
+                                  with(a_args, {"--wait-for", "probe_alpha"}), true, "a_", net);
+    const Flight b = start_flight(g, dir / "b", 216, "bravo",
+                                  with(b_args, {"--wait-for", "probe_bravo"}), true, "b_", net);
+    ASSERT_TRUE(g.wait_all(120s)) << "a flight or an observer did not end";
+    for (const Flight* f : {&a, &b}) {
+      for (const std::size_t i : {f->plant, f->reference, f->controller, f->recorder}) {
+        EXPECT_EQ(g.exit_code(i), 0) << g[i].name() << ":\n" << g.log(i);
+      }
+    }
+    EXPECT_NE(g.log(a.plant).find("another flight (id bravo, host "), std::string::npos)
+        << g.log(a.plant);
+    // The recordings keep the plain channel names and only their own flight.
+    EXPECT_EQ(plant_state_count(dir / "a" / "recording.mcap"), 3001u);
+    EXPECT_EQ(plant_state_count(dir / "b" / "recording.mcap"), 2001u);
+    const std::vector<std::pair<std::size_t, std::string>> probes = {{probe_a, "alpha"},
+                                                                     {probe_b, "bravo"}};
+    for (const auto& [probe, flight] : probes) {
+      ASSERT_EQ(g.exit_code(probe), 0) << g.log(probe);
+      const auto r = probe_result(g.log(probe));
+      const std::string ns = "rt/fahv/" + flight + "/";
+      const std::uint64_t last = last_step.at(flight);
+      // Every 20th step and the last, all from this flight's plant.
+      const auto& monitor = r["topics"][ns + "monitor/plant/state"];
+      std::vector<std::uint64_t> want;
+      for (std::uint64_t k = 0; k <= last; k += 20) want.push_back(k);
+      EXPECT_EQ(probe_steps(monitor), want) << flight;
+      EXPECT_EQ(by_flight(monitor), flight + "=" + std::to_string(want.size()));
+      // The full-rate state (keep last 10 may drop some): only this flight's,
+      // in order, up to its last step.
+      const auto& state = r["topics"][ns + "plant/state"];
+      const auto steps = probe_steps(state);
+      ASSERT_FALSE(steps.empty()) << flight;
+      EXPECT_TRUE(std::is_sorted(steps.begin(), steps.end()) &&
+                  std::adjacent_find(steps.begin(), steps.end()) == steps.end())
+          << flight << ": steps out of order or repeated (another flight's samples?)";
+      EXPECT_EQ(steps.back(), last) << flight;
+      EXPECT_EQ(by_flight(state), flight + "=" + std::to_string(steps.size()));
+      EXPECT_EQ(by_flight(r["topics"][ns + "monitor/control"]),
+                flight + "=" + std::to_string(last / 20 + 1));
+      std::printf("[ measured ] %s: %s received %zu of %llu states (keep last 10)\n",
+                  flight.c_str(), (ns + "plant/state").c_str(), steps.size(),
+                  static_cast<unsigned long long>(last + 1));
+      // Nothing on the plain names.
+      for (const char* plain : {"rt/fahv/plant/state", "rt/fahv/monitor/plant/state"}) {
+        EXPECT_EQ(r["topics"][plain]["received"].number(), 0.0) << flight << " saw " << plain;
+      }
+    }
+  }
+  {
+    ProcessGroup g(dir);
+    const Flight f = start_flight(g, dir / "a_alone", 216, "alpha", a_args, false, "a_alone_", net);
+    ASSERT_TRUE(g.wait_all(120s));
+    EXPECT_EQ(g.exit_code(f.plant), 0) << g.log(f.plant);
+  }
+  {
+    ProcessGroup g(dir);
+    const Flight f = start_flight(g, dir / "b_alone", 216, "bravo", b_args, false, "b_alone_", net);
+    ASSERT_TRUE(g.wait_all(120s));
+    EXPECT_EQ(g.exit_code(f.plant), 0) << g.log(f.plant);
   }
   const std::string a = read_file(dir / "a" / "trace.csv");
   const std::string b = read_file(dir / "b" / "trace.csv");
