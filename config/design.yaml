@@ -82,9 +82,10 @@ asmc_integral:
   lqr_weights: {V_integral: 1.0, h_integral: 1.0}  # diag Q of zeta_bar
   lmi:
     r: {fraction_of_margin: 0.5}
-  # Closed-loop study §7: with the faster reference model and sim.yaml's
-  # controller.asmc_integral settings, max |h - h_ref| is 39 ft (Case II) and
-  # 38 ft (Case I) nominal and <= 88 ft over the box; k dt <= 0.5.
+  # Closed-loop study §7.9: with the faster reference model and sim.yaml's
+  # controller.asmc_integral settings, max |h - h_ref| is 40.6 ft (Case II) and
+  # 39.3 ft (Case I) nominal and <= 96 ft over the box (disturbance on or off);
+  # k dt <= 0.45.
   adaptive:
     q: 1.0        # adaptive gain
     delta: 1.0    # boundary layer

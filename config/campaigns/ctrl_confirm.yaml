@@ -1,7 +1,7 @@
 # Confirmation of asmc_integral on a Monte Carlo seed never used while tuning:
 # 1000 draws of the +-10 % / +-5 % box, Case II and Case I, disturbance
 # (method.md §7) off and on, 300 s at 1 ms, ERK. (ctrl_acceptance.yaml is the
-# tuned-on seed's campaign; the closed-loop study §7.8 gives both.)
+# tuned-on seed's campaign; the closed-loop study §7.9 gives both.)
 schema: fahvsim.campaign/1
 name: ctrl_confirm
 base_config: ../sim.yaml
