@@ -131,6 +131,17 @@ TEST(FlightIsolation, DefaultFlightBindsLoopbackOnly) {
   EXPECT_GE(sockets, 8u);
 }
 
+// Flights a and b (flown together) have the traces of a_alone and b_alone
+// (flown one at a time), and differ from each other.
+void expect_each_flight_as_alone(const std::filesystem::path& dir) {
+  const std::string a = read_file(dir / "a" / "trace.csv");
+  const std::string b = read_file(dir / "b" / "trace.csv");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == read_file(dir / "a_alone" / "trace.csv")) << "flight a differs from a alone";
+  EXPECT_TRUE(b == read_file(dir / "b_alone" / "trace.csv")) << "flight b differs from b alone";
+  EXPECT_FALSE(a == b);
+}
+
 TEST(FlightIsolation, TwoFlightsOnOneDomainBothFinishAsAloneAndRecordOnlyTheirOwn) {
   // Flight a: case1 3 s; flight b: case2 2 s; both at once on domain 222,
   // then each alone on the same domain: the traces must be identical.
@@ -168,12 +179,7 @@ TEST(FlightIsolation, TwoFlightsOnOneDomainBothFinishAsAloneAndRecordOnlyTheirOw
     start_flight(g, dir / "b_alone", 222, "bravo", b_args, false, "b_alone_");
     ASSERT_TRUE(g.wait_all(120s));
   }
-  const std::string a = read_file(dir / "a" / "trace.csv");
-  const std::string b = read_file(dir / "b" / "trace.csv");
-  EXPECT_GT(a.size(), 10000u);
-  EXPECT_TRUE(a == read_file(dir / "a_alone" / "trace.csv")) << "flight a differs from a alone";
-  EXPECT_TRUE(b == read_file(dir / "b_alone" / "trace.csv")) << "flight b differs from b alone";
-  EXPECT_FALSE(a == b);
+  expect_each_flight_as_alone(dir);
 }
 
 // The observer_probe's JSON line from its log.
@@ -287,12 +293,7 @@ TEST(FlightIsolation, TwoNamespacedFlightsEachSeenByAnObserverOnlyInItsOwnNamesp
     ASSERT_TRUE(g.wait_all(120s));
     EXPECT_EQ(g.exit_code(f.plant), 0) << g.log(f.plant);
   }
-  const std::string a = read_file(dir / "a" / "trace.csv");
-  const std::string b = read_file(dir / "b" / "trace.csv");
-  EXPECT_GT(a.size(), 10000u);
-  EXPECT_TRUE(a == read_file(dir / "a_alone" / "trace.csv")) << "flight a differs from a alone";
-  EXPECT_TRUE(b == read_file(dir / "b_alone" / "trace.csv")) << "flight b differs from b alone";
-  EXPECT_FALSE(a == b);
+  expect_each_flight_as_alone(dir);
 }
 
 // Starts a stray participant in flight `flight_id` once the flight is flying;
