@@ -171,8 +171,10 @@ constexpr bool is_flight_topic(std::string_view dds_name) {
 inline std::string namespaced_topic_name(std::string_view dds_name, std::string_view flight_id) {
   constexpr std::string_view kRoot = "rt/fahv";
   if (!is_flight_topic(dds_name)) return std::string(dds_name);
-  if (dds_name == topic::clock.dds_name) return std::string(kRoot) + "/" + std::string(flight_id) + "/clock";
-  return std::string(kRoot) + "/" + std::string(flight_id) + std::string(dds_name.substr(kRoot.size()));
+  if (dds_name == topic::clock.dds_name)
+    return std::string(kRoot) + "/" + std::string(flight_id) + "/clock";
+  return std::string(kRoot) + "/" + std::string(flight_id) +
+         std::string(dds_name.substr(kRoot.size()));
 }
 
 // The DDS name of a topic given by its ROS name ("/fahv/x" or "fahv/x" ->

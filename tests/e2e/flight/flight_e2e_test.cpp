@@ -222,11 +222,23 @@ TEST(FlightIsolation, TwoNamespacedFlightsEachSeenByAnObserverOnlyInItsOwnNamesp
   // watching the plain names, where a namespaced flight must publish nothing.
   auto probe_argv = [](const std::string& flight) {
     const std::string ns = "rt/fahv/" + flight + "/";
-    return std::vector<std::string>{
-        PROBE,           "--domain", "216", "--name", "probe_" + flight, "--depth", "10",
-        "--timeout",     "120",      "--watch", "rt/fahv/plant/state", "--watch",
-        "rt/fahv/monitor/plant/state", ns + "plant/state", ns + "monitor/plant/state",
-        ns + "monitor/reference", ns + "monitor/control"};
+    return std::vector<std::string>{PROBE,
+                                    "--domain",
+                                    "216",
+                                    "--name",
+                                    "probe_" + flight,
+                                    "--depth",
+                                    "10",
+                                    "--timeout",
+                                    "120",
+                                    "--watch",
+                                    "rt/fahv/plant/state",
+                                    "--watch",
+                                    "rt/fahv/monitor/plant/state",
+                                    ns + "plant/state",
+                                    ns + "monitor/plant/state",
+                                    ns + "monitor/reference",
+                                    ns + "monitor/control"};
   };
   {
     ProcessGroup g(dir);

@@ -59,8 +59,9 @@ std::atomic<Clock::rep> g_last_data{0};
 // host=H pid=P" in its user data), by GUID prefix.
 class Flights : public fdds::DomainParticipantListener {
  public:
-  void on_participant_discovery(fdds::DomainParticipant*,
-                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     const auto& ud = info.info.m_userData.data_vec();
     const std::string text(ud.begin(), ud.end());
     std::string flight = "?";
