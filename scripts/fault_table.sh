@@ -10,7 +10,7 @@
 # (SIGSTOP mid-flight), lockstep_reader (a reader joins the lockstep lane of
 # the flight and leaves after 1 s), second_controller (a second publisher of
 # /fahv/control in the flight), slow_observer (an observer taking 5 ms per
-# sample; the time is from the plant's summary, written when the flight's last
+# sample, 10 s flights; the time is from the plant's summary, written when the flight's last
 # step is done and before any DDS entity is deleted, to the last node's exit).
 # Time to stop: from the fault to the exit of the flight's last node.
 set -uo pipefail
@@ -53,7 +53,9 @@ for fault in $faults; do
   times=() ok=0 hangs=0 message=""
   for ((k = 1; k <= trials; k++)); do
     dir="$work/$fault.$k"; run="$dir/run"; mkdir -p "$dir"
-    horizon=60; [[ $fault == slow_observer ]] && horizon=3
+    # The slow observer's flight is short, but long enough (10 s simulated, a few s of
+    # wall time) for the node scan below to see all four nodes before it ends.
+    horizon=60; [[ $fault == slow_observer ]] && horizon=10
     FAHV_BUILD_DIR="$build" "$repo/scripts/fly.sh" case1 --horizon "$horizon" --domain "$domain" \
       --no-plots --flight-id "ft$k" --out "$run" > "$dir/fly.log" 2>&1 &
     fly=$!
@@ -67,6 +69,7 @@ for fault in $faults; do
     for ((w = 0; w < 600; w++)); do
       mapfile -t flight < <(node_pids "$run")
       ((${#flight[@]} == 4)) && break
+      kill -0 "$fly" 2>/dev/null || break  # the launcher is done: no flight to fault
       sleep 0.05
     done
     plant_pid="$(node_pids "$run" plant_node)"
