@@ -85,7 +85,7 @@ asmc_integral:
   # Closed-loop study §7.9: with the faster reference model and sim.yaml's
   # controller.asmc_integral settings, max |h - h_ref| is 40.6 ft (Case II) and
   # 39.3 ft (Case I) nominal and <= 96 ft over the box (disturbance on or off);
-  # k dt <= 0.45.
+  # k dt <= 0.45 (also over 1200 s).
   adaptive:
     q: 1.0        # adaptive gain
     delta: 1.0    # boundary layer
