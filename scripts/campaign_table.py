@@ -13,7 +13,7 @@ requires the inputs valid), final errors at the horizon within --final-h ft
 and --final-V ft/s, p99 / max of the max and final errors over the finished
 flights (p99 by nearest rank), the Phi range, the flights with Phi outside
 [0, 1], and the largest max k*dt of the switching term. Only the standard
-library: python3 on any Debian 12.
+library: python3 (installed by scripts/setup.sh).
 """
 import argparse
 import csv

@@ -21,6 +21,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libzstd-dev liblz4-dev
   gnuplot-nox zstd nodejs npm bc
+  python3
   iproute2
   libopenmpi-dev openmpi-bin
   cyclonedds-dev cyclonedds-tools
