@@ -90,7 +90,12 @@ def main():
     for (case, ctrl, dist), rs in groups.items():
         kinds = {k: sum(1 for r in rs if r["kind"] == k) for k in ("mc", "vertex", "search")}
         fin = [r for r in rs if r["status"] == "finished"]
-        g = lambda r, c: float(r[c])
+        def g(r, c):
+            try:
+                return float(r[c])
+            except (TypeError, ValueError):
+                sys.exit(f"campaign_table.py: {a.runs_csv}: flight {r.get('index', '?')}: "
+                         f"column {c} = '{r[c]}': expected a number")
         within = sum(1 for r in fin
                      if g(r, "max_abs_e_V_ft_s") <= a.max_V and g(r, "max_abs_e_h_ft") <= a.max_h)
         final_ok = sum(1 for r in fin if g(r, "final_abs_e_h_ft") <= a.final_h
