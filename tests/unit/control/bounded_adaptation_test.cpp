@@ -212,6 +212,36 @@ TEST(AsmcIntegral, ReachingTermMakesTheSurfaceDecayAtLambda) {
   EXPECT_EQ(c.reaching_gain(), AsmcIntegralController::kDefaultReachingGain);
 }
 
+// One period of the reaching term scales s by 1 - lambda dt: lambda dt > 1 is refused,
+// naming the key, whether lambda was given or is the default.
+TEST(AsmcIntegral, ReachingGainTooLargeForTheControlPeriodIsRefused) {
+  const auto g = test_gains();
+  AsmcIntegralController c;
+  auto slow = settings_with("reaching_gain_1_s: 15.0\n");
+  slow.control_period_s = 0.1;  // lambda dt = 1.5
+  try {
+    c.configure(g, slow);
+    ADD_FAILURE() << "lambda dt = 1.5 was accepted";
+  } catch (const config::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("sim.yaml: key 'reaching_gain_1_s'"), std::string::npos) << m;
+    EXPECT_NE(m.find("reaching_gain_1_s <= 10 1/s"), std::string::npos) << m;
+  }
+  auto by_default = settings_with("");
+  by_default.control_period_s = 0.1;  // the default 20 1/s: lambda dt = 2
+  try {
+    c.configure(g, by_default);
+    ADD_FAILURE() << "the default lambda with lambda dt = 2 was accepted";
+  } catch (const config::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("controller.asmc_integral.reaching_gain_1_s' (default 20)"), std::string::npos)
+        << m;
+  }
+  auto fine = settings_with("reaching_gain_1_s: 10.0\n");
+  fine.control_period_s = 0.1;  // lambda dt = 1: the edge, accepted
+  EXPECT_NO_THROW(c.configure(g, fine));
+}
+
 TEST(AsmcIntegral, DefaultAdaptationIsBoundedAndSettingsAreStrict) {
   const auto g = test_gains();
   AsmcIntegralController c;

@@ -38,6 +38,21 @@ void AsmcIntegralController::configure(const gains::Gains& gains,
     }
     anti_windup_ = settings.own->boolean_or("anti_windup", anti_windup_);
   }
+  // One period of the reaching term alone scales s by 1 - lambda dt: past 1 it
+  // overshoots, past 2 it diverges. Refused, also when lambda is the default.
+  const double dt = settings.control_period_s;
+  if (lambda_ * dt > 1.0) {
+    const std::string why =
+        "lambda * loop.control_period_s = " + config::number_text(lambda_) + " 1/s * " +
+        config::number_text(dt) +
+        " s: expected at most 1, i.e. reaching_gain_1_s <= " + config::number_text(1.0 / dt) +
+        " 1/s at this control period";
+    if (settings.own) settings.own->fail("reaching_gain_1_s", why);
+    throw config::ConfigError(
+        "asmc_integral: key 'controller.asmc_integral.reaching_gain_1_s' "
+        "(default " +
+        config::number_text(lambda_) + "): " + why);
+  }
   adaptation_ = load_adaptation(settings.own, default_adaptation());
   if (settings.own) settings.own->finish();
   reset();
