@@ -4,7 +4,9 @@
 //                                         validate a run configuration (strict) with
 //                                         the options a flight would override it
 //                                         with; with --gains, also the gains file
-//                                         exactly as every node checks it
+//                                         exactly as every node checks it, and the
+//                                         controller's settings against those gains
+//                                         as controller_node configures it
 //   fahv_config get FILE KEY.PATH         print one scalar, e.g. controller.name
 //   fahv_config snapshot SIM.yaml DIR     copy the run configuration and the
 //                                         vehicle and design files it names into
@@ -20,6 +22,7 @@
 
 #include "fahv/app/command_line.hpp"
 #include "fahv/config/yaml_reader.hpp"
+#include "fahv/run/controller_process.hpp"
 #include "fahv/run/flight_inputs.hpp"
 #include "fahv/run/run_config.hpp"
 #include "fahv/run/run_snapshot.hpp"
@@ -76,7 +79,11 @@ int main(int argc, char** argv) {
         fahv::run::load_run_config(flight.config_file,
                                    {flight.reference_case, flight.controller, flight.horizon_s});
       } else {
-        fahv::run::load_flight_inputs(flight);
+        const fahv::run::FlightInputs in = fahv::run::load_flight_inputs(flight);
+        // The controller as controller_node makes it: its settings are checked
+        // against the gains and the control period there (e.g. asmc_integral's
+        // gains section, its reaching gain).
+        fahv::run::ControllerProcess controller(in.config, in.gains);
       }
     } else if (*get) {
       std::cout << get_scalar(file, key) << "\n";

@@ -477,6 +477,15 @@ std::vector<Case> table() {
        {"--check-fresh", gains, "--vehicle", "{dir}/vehicle.yaml", "--design", "{dir}/design.yaml"},
        fahv::app::kExitCheckNo,
        "{dir}/gains.yaml is not fresh: " + gains_digest_error},
+      {"asmc_integral's reaching gain at a 0.1 s period: the controller's check in fahv_config",
+       "config",
+       {{"sim", "control_period_s: 0.001", "control_period_s: 0.1"},
+        {"sim", "clock_period_s: 0.05", "clock_period_s: 0.1"}},
+       {"check", sim, "--gains", gains, "--controller", "asmc_integral"},
+       kUsage,
+       "fahv_config: configuration error: {dir}/sim.yaml: key "
+       "'controller.asmc_integral.reaching_gain_1_s': lambda * loop.control_period_s = 20 1/s * "
+       "0.1 s: expected at most 1, i.e. reaching_gain_1_s <= 10 1/s at this control period"},
       {"gains edited by hand: the nodes' check in fahv_config",
        "config",
        {{"gains", "q: ", "q: 2"}},
