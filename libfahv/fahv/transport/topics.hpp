@@ -158,7 +158,7 @@ constexpr std::optional<TopicInfo> find_topic(std::string_view name) {
 // names --namespaced moves under the flight's ROS 2 namespace (participant.hpp);
 // lockstep-lane names and other programs' topics are not.
 constexpr bool is_flight_topic(std::string_view dds_name) {
-  if (find_topic(dds_name) && find_topic(dds_name)->dds_name == dds_name) return true;
+  if (const auto t = find_topic(dds_name); t && t->dds_name == dds_name) return true;
   for (const topic::MonitorFeed& f : topic::monitor_feeds) {
     if (f.monitor.dds_name == dds_name) return true;
   }
