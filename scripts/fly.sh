@@ -150,10 +150,11 @@ else
   grep -E "r\*|eig\(Am\)|residual" "$out/logs/synthesis_tool.log" | head -8 | sed 's/^/  /'
 fi
 cp "$cache" "$out/gains.yaml" || { mark_failed "never flown: cannot copy $cache"; die "cannot copy $cache"; }
-# The nodes' own start-up rule (gains content digest, made for this vehicle),
+# The nodes' own start-up rules (gains content digest, made for this vehicle;
+# the controller's settings against the gains and the period),
 # before any node starts.
 if ! "$fahv_config" check "$run_config" --gains "$out/gains.yaml" "${overrides[@]}"; then
-  mark_failed "never flown: the gains file does not pass the nodes' check"
+  mark_failed "never flown: the gains file or the controller settings do not pass the nodes' check"
   exit "$FAHV_EXIT_USAGE"
 fi
 
