@@ -394,6 +394,18 @@ if ((record && started)) && [[ -f "$out/recording.mcap" ]]; then
   fi
 fi
 
+# Observers that did not keep up lost samples, never the flight: each node
+# names them ("slow observer: ..."); they go into observers.txt and the summary.
+slow=$(grep -h "slow observer:" "$out/logs/plant_node.log" "$out/logs/reference_node.log" \
+  "$out/logs/controller_node.log" 2>/dev/null || true)
+if [[ -n "$slow" ]]; then
+  printf '%s\n' "$slow" > "$out/observers.txt"
+  if [[ -f "$out/summary.txt" ]]; then
+    { printf '  slow observers (they lost samples; the flight did not wait for them):\n'
+      sed 's/^/    /' <<< "$slow"; } >> "$out/summary.txt"
+  fi
+fi
+
 if [[ -f "$out/summary.txt" ]]; then
   cat "$out/summary.txt"
   awk -v a="$t0" -v b="$t1" 'BEGIN { printf "  launcher wall time     %.3f s (start-up, run and shutdown)\n", b - a }'

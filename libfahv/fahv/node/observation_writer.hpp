@@ -18,13 +18,23 @@
 // A burst goes out when a batch is full or at flush(). A feed costs nothing
 // while nobody is matched on it; observers get every sample from their match
 // on, in order (nodes started with --wait-for hold step 0 until the named
-// observers have matched the monitor topics).
+// observers have matched the monitor topics), as long as they keep up: each
+// writer keeps its last 8192 samples (batch feed: 256 batches), so an
+// observer that stops taking samples (paused, stopped, too slow) loses its
+// oldest ones and never holds the loop (qos.hpp). The participant counts,
+// per reader, the samples that left a writer's history before that reader
+// acknowledged them (reader_losses.hpp, from the readers' ACKNACKs); finish()
+// names every reader that missed some, on stderr ("slow observer: ..."),
+// which fly.sh adds to the summary.
 #pragma once
 
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <deque>
+#include <memory>
+#include <string>
 #include <thread>
 #include <tuple>
 #include <type_traits>
@@ -68,8 +78,12 @@ class ObserverFeeds {
                  transport::topic::monitor_of(transport::MessageTraits<Sample>::topic.dds_name)
                      ->dds_name,
                  transport::QosProfile::lookahead, transport::Lane::observable),
-        monitor_every_(monitor_every(control_period_s)) {
+        monitor_every_(monitor_every(control_period_s)),
+        participant_(participant.core()) {
     pending_.reserve(capacity());
+    batch_writer_.track_reader_losses();
+    per_step_.track_reader_losses();
+    monitor_.track_reader_losses();
   }
   ObserverFeeds(const ObserverFeeds&) = delete;
   ObserverFeeds& operator=(const ObserverFeeds&) = delete;
@@ -121,9 +135,24 @@ class ObserverFeeds {
       std::this_thread::sleep_until(last_monitor_ + kMonitorGap);
       flush_monitor(true);
     }
+    // Named before the waits below: a node held past its teardown grace by
+    // a stalled reader (or by Fast DDS) still names it.
+    if (!reported_) {
+      reported_ = true;
+      report_slow_readers();
+    }
     const bool batch_acked = batch_writer_.wait_for_acknowledgments(timeout);
     const bool monitor_acked = monitor_.wait_for_acknowledgments(timeout);
     return per_step_.wait_for_acknowledgments(timeout) && batch_acked && monitor_acked;
+  }
+
+  /// Every reader of the three feeds that missed samples, one line each.
+  std::vector<std::string> slow_readers() {
+    std::vector<std::string> out;
+    describe_losses(batch_writer_, out);
+    describe_losses(per_step_, out);
+    describe_losses(monitor_, out);
+    return out;
   }
 
  private:
@@ -146,10 +175,27 @@ class ObserverFeeds {
     last_monitor_ = now;
   }
 
+  template <class W>
+  void describe_losses(W& writer, std::vector<std::string>& out) {
+    for (const transport::ReaderLoss& l : writer.reader_losses(false)) {
+      if (l.missed == 0) continue;
+      out.push_back(transport::describe_reader(*participant_, l.reader) + " on " +
+                    writer.dds_topic_name() + " missed " + std::to_string(l.missed) + " of " +
+                    std::to_string(l.owed) + " samples (they left the writer's history before it " +
+                    "acknowledged them)");
+    }
+  }
+  void report_slow_readers() {
+    for (const std::string& line : slow_readers())
+      std::fprintf(stderr, "%s: slow observer: %s\n", participant_->name().c_str(), line.c_str());
+  }
+
   transport::Writer<Sample> monitor_;
   std::uint64_t monitor_every_;
   std::deque<Sample> monitor_queue_;
   std::chrono::steady_clock::time_point last_monitor_{};
+  std::shared_ptr<transport::detail::ParticipantCore> participant_;
+  bool reported_ = false;
 };
 
 }  // namespace fahv::node

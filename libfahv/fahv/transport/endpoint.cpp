@@ -3,6 +3,7 @@
 #include <fastdds/rtps/common/InstanceHandle.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -25,6 +26,11 @@ void MatchSet::update(const rtps::GUID_t& remote, int current_count_change) {
   } else if (current_count_change < 0) {
     remotes_.erase(remote);
   }
+}
+
+std::vector<rtps::GUID_t> MatchSet::remotes() const {
+  std::lock_guard lock(mutex_);
+  return {remotes_.begin(), remotes_.end()};
 }
 
 std::vector<rtps::GuidPrefix_t> MatchSet::participants_by_age() const {
@@ -79,6 +85,19 @@ std::vector<std::string> EndpointCore::matched_peers() const {
 }
 
 namespace {
+std::array<std::uint8_t, 4> entity_of(const rtps::GUID_t& g) {
+  std::array<std::uint8_t, 4> e{};
+  std::copy_n(g.entityId.value, 4, e.begin());
+  return e;
+}
+
+ReaderGuid reader_guid_of(const rtps::GUID_t& g) {
+  ReaderGuid r{};
+  std::copy_n(g.guidPrefix.value, 12, r.begin());
+  std::copy_n(g.entityId.value, 4, r.begin() + 12);
+  return r;
+}
+
 std::string who(const ParticipantCore& p) {
   return p.name() + " (DDS domain " + std::to_string(p.domain_id()) + ")";
 }
@@ -103,10 +122,12 @@ class WriterCore::Listener : public dds::DataWriterListener {
   Listener(EndpointCore& endpoint, const ParticipantCore& participant, const std::string& topic)
       : endpoint_(endpoint), participant_(participant), topic_(topic) {}
 
-  void on_publication_matched(dds::DataWriter*,
+  void on_publication_matched(dds::DataWriter* writer,
                               const dds::PublicationMatchedStatus& status) override {
-    endpoint_.on_match(rtps::iHandle2GUID(status.last_subscription_handle),
-                       status.current_count_change);
+    const rtps::GUID_t reader = rtps::iHandle2GUID(status.last_subscription_handle);
+    endpoint_.on_match(reader, status.current_count_change);
+    if (status.current_count_change > 0)
+      participant_.acks().on_match(entity_of(writer->guid()), reader_guid_of(reader));
   }
   void on_offered_incompatible_qos(dds::DataWriter*,
                                    const dds::OfferedIncompatibleQosStatus& status) override {
@@ -139,13 +160,17 @@ WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, std::string
 }
 
 WriterCore::~WriterCore() {
+  if (tracking_) participant_->acks().untrack(entity_of(writer_->guid()));
   writer_->set_listener(nullptr);
   participant_->publisher(lane_).delete_datawriter(writer_);
 }
 
 void WriterCore::write(void* sample) {
   const ReturnCode_t rc = writer_->write(sample, dds::HANDLE_NIL);
-  if (rc == ReturnCode_t::RETCODE_OK) return;
+  if (rc == ReturnCode_t::RETCODE_OK) {
+    written_.fetch_add(1, std::memory_order_release);
+    return;
+  }
   std::string reason;
   if (rc == ReturnCode_t::RETCODE_TIMEOUT) {
     reason =
@@ -166,6 +191,48 @@ bool WriterCore::wait_for_acknowledgments(std::chrono::milliseconds timeout) {
                                          static_cast<uint32_t>((ms % 1000) * 1000000));
   return writer_->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK;
 }
+
+void WriterCore::track_reader_losses() {
+  if (tracking_) return;
+  tracking_ = true;
+  const dds::DataWriterQos q = writer_->get_qos();
+  const std::int64_t depth = q.history().kind == dds::KEEP_LAST_HISTORY_QOS
+                                 ? q.history().depth
+                                 : q.resource_limits().max_samples;
+  participant_->acks().track(entity_of(writer_->guid()), &written_, depth);
+  // Readers matched before this call (their match event went untracked).
+  for (const rtps::GUID_t& g : matches_.remotes())
+    participant_->acks().on_match(entity_of(writer_->guid()), reader_guid_of(g));
+}
+
+std::vector<ReaderLoss> WriterCore::reader_losses(bool at_end) const {
+  if (!tracking_) return {};
+  std::vector<ReaderGuid> matched;
+  for (const rtps::GUID_t& g : matches_.remotes()) matched.push_back(reader_guid_of(g));
+  return participant_->acks().losses(entity_of(writer_->guid()), matched, at_end);
+}
+
+}  // namespace detail
+
+std::string describe_reader(const detail::ParticipantCore& participant, const ReaderGuid& reader) {
+  rtps::GuidPrefix_t prefix;
+  std::copy_n(reader.begin(), 12, prefix.value);
+  std::string out = participant.describe_peer(prefix);
+  // Fast DDS (vendor 01.0f) GUID prefixes: vendor, host id (2 bytes), the
+  // process id's low 16 bits (little endian), ... (Fast DDS 2.9
+  // src/cpp/rtps/common/GuidUtils.hpp 98-103).
+  if (reader[0] == 0x01 && reader[1] == 0x0f &&
+      out.find("not a fahvsim node") != std::string::npos) {
+    const unsigned pid16 = unsigned{reader[4]} | unsigned{reader[5]} << 8;
+    out += " (Fast DDS process id, low 16 bits: " + std::to_string(pid16) + ")";
+  }
+  char entity[16];
+  std::snprintf(entity, sizeof entity, "%02x.%02x.%02x.%02x", reader[12], reader[13], reader[14],
+                reader[15]);
+  return out + ", reader " + entity;
+}
+
+namespace detail {
 
 // ---- reader -----------------------------------------------------------------
 

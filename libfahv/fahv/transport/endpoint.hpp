@@ -3,6 +3,7 @@
 // has a listener that only moves every available sample into a thread-safe
 // queue, which the node's loop drains with wait_take / try_take (the loop owns
 // all state; no user code runs on Fast DDS threads).
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -23,6 +24,7 @@
 #include "fahv/transport/messages.hpp"
 #include "fahv/transport/participant.hpp"
 #include "fahv/transport/qos.hpp"
+#include "fahv/transport/reader_losses.hpp"
 #include "fahv/transport/topics.hpp"
 
 namespace fahv::transport {
@@ -37,6 +39,7 @@ class MatchSet {
   std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> participants() const;
   // The matched participants, in the order they first matched (earliest first).
   std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> participants_by_age() const;
+  std::vector<eprosima::fastrtps::rtps::GUID_t> remotes() const;
 
  private:
   mutable std::mutex mutex_;
@@ -80,11 +83,20 @@ class WriterCore final : public EndpointCore {
   // Blocks until every matched reliable reader acknowledged every sample; false on timeout.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout);
 
+  // Per-reader losses of a KEEP_LAST writer (reader_losses.hpp): from the
+  // call on, the participant counts them from this writer's ACKNACKs.
+  void track_reader_losses();
+  // `at_end`: after the last flush, unacknowledged samples count as missed.
+  std::vector<ReaderLoss> reader_losses(bool at_end) const;
+  std::int64_t written() const { return written_.load(std::memory_order_relaxed); }
+
  private:
   class Listener;
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   Lane lane_;
+  std::atomic<std::int64_t> written_{0};  // samples written (the last sequence number)
+  bool tracking_ = false;
 };
 
 class ReaderCore final : public EndpointCore {
@@ -104,6 +116,12 @@ class ReaderCore final : public EndpointCore {
 };
 
 }  // namespace detail
+
+// "participant (host h, pid p), reader 00.00.12.04": who a reader of this
+// participant's writers is, from its GUID (a Fast DDS participant that is not
+// a fahvsim node also gets the low 16 bits of the process id its GUID
+// prefix carries).
+std::string describe_reader(const detail::ParticipantCore& participant, const ReaderGuid& reader);
 
 // What wait_for_peers needs of an endpoint.
 class Endpoint {
@@ -149,6 +167,10 @@ class Writer final : public Endpoint {
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
     return core_->wait_for_acknowledgments(timeout);
   }
+  // Which reader missed what (observable lane, reader_losses.hpp).
+  void track_reader_losses() { core_->track_reader_losses(); }
+  std::vector<ReaderLoss> reader_losses(bool at_end) const { return core_->reader_losses(at_end); }
+  std::int64_t written() const { return core_->written(); }
 
  private:
   const detail::EndpointCore& core() const override { return *core_; }

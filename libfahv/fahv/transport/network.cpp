@@ -12,6 +12,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "fahv/transport/ack_transport.hpp"
 #include "fahv/transport/loopback_transport.hpp"
 
 namespace fahv::transport {
@@ -99,7 +100,8 @@ void check_network(const NetworkOptions& o) {
   if (!o.discovery_server.empty()) parse_server(o.discovery_server);
 }
 
-void apply_network(dds::DomainParticipantQos& pq, const NetworkOptions& o, int domain_id) {
+void apply_network(dds::DomainParticipantQos& pq, const NetworkOptions& o, int domain_id,
+                   std::shared_ptr<AckLedger> acks) {
   // UDPv4 only. Fast DDS's shared-memory transport runs a port health check
   // (up to 1 s) when it sends to a process that died, which stalled a peer's
   // publish and its announcements after a kill -9 (so a live node looked
@@ -107,6 +109,8 @@ void apply_network(dds::DomainParticipantQos& pq, const NetworkOptions& o, int d
   // reader. It also leaves no /dev/shm segments behind a crashed node.
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->maxInitialPeersRange = kMaxParticipantsPerHost;
+  std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> transport = udp;
+  if (acks) transport = std::make_shared<AckTrackingDescriptor>(udp, std::move(acks));
   auto& builtin = pq.wire_protocol().builtin;
   pq.transport().use_builtin_transports = false;
   builtin.initialPeersList.clear();
@@ -124,11 +128,11 @@ void apply_network(dds::DomainParticipantQos& pq, const NetworkOptions& o, int d
     builtin.initialPeersList.push_back(udp_locator("127.0.0.1"));
     builtin.metatrafficUnicastLocatorList.push_back(udp_locator("127.0.0.1"));
     pq.wire_protocol().default_unicast_locator_list.push_back(udp_locator("127.0.0.1"));
-    pq.transport().user_transports.push_back(udp);
+    pq.transport().user_transports.push_back(transport);
     pq.transport().user_transports.push_back(std::make_shared<LocalhostLocatorMapDescriptor>());
     return;
   }
-  pq.transport().user_transports.push_back(udp);
+  pq.transport().user_transports.push_back(transport);
   if (!o.multicast) {
     // Unicast on every interface (0.0.0.0 expands to each one), no multicast.
     builtin.metatrafficUnicastLocatorList.push_back(udp_locator("0.0.0.0"));

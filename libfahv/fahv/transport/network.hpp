@@ -10,6 +10,7 @@
 //   multicast         also SPDP multicast discovery on every interface (the
 //                     Fast DDS default, what ROS 2 tools use out of the box)
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@ class DomainParticipantQos;
 }
 
 namespace fahv::transport {
+
+class AckLedger;
 
 inline constexpr std::uint16_t kDefaultDiscoveryServerPort = 11811;
 
@@ -35,8 +38,10 @@ std::string describe_network(const NetworkOptions& options);
 // throws std::invalid_argument naming the option, the value and what is expected.
 void check_network(const NetworkOptions& options);
 
-// Sets the participant's transports, locators and discovery accordingly.
+// Sets the participant's transports, locators and discovery accordingly. With
+// `acks`, the UDPv4 transport keeps the ACKNACKs it receives for the writers
+// `acks` tracks (ack_transport.hpp).
 void apply_network(eprosima::fastdds::dds::DomainParticipantQos& qos, const NetworkOptions& options,
-                   int domain_id);
+                   int domain_id, std::shared_ptr<AckLedger> acks = nullptr);
 
 }  // namespace fahv::transport

@@ -161,7 +161,7 @@ ParticipantCore::ParticipantCore(int domain_id, std::string node_name,
       options.network.local_only() ? options.lease : std::max(options.lease, kRemoteLease);
   discovery.leaseDuration = to_duration(lease);
   discovery.leaseDuration_announcementperiod = to_duration(options.announcement_period);
-  apply_network(pq, options.network, domain_id_);
+  apply_network(pq, options.network, domain_id_, acks_);
   if (!options.security_dir.empty()) {
     // Files first: a missing or wrong one is named here, not left to Fast DDS.
     const SecurityFiles files = security_files(options.security_dir, name_);

@@ -45,6 +45,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fahv/transport/ack_ledger.hpp"
 #include "fahv/transport/network.hpp"
 #include "fahv/transport/topics.hpp"
 
@@ -151,6 +152,8 @@ class ParticipantCore {
   // DDS-Security's verdict on a remote participant (the listener calls it).
   void on_authentication(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix, bool authorized);
   bool secure() const { return secure_; }
+  // What remote readers acknowledged of the writers that track it (ack_ledger.hpp).
+  AckLedger& acks() const { return *acks_; }
 
  private:
   class Listener;
@@ -178,6 +181,7 @@ class ParticipantCore {
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, Peer> peers_;
   std::function<void(const PeerEvent&)> callback_;
 
+  std::shared_ptr<AckLedger> acks_ = std::make_shared<AckLedger>();  // shared with the transport
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

@@ -21,6 +21,10 @@ struct Settings {
   std::int32_t max_samples;   // resource limits
   bool asynchronous;          // writer publish mode
   std::int32_t heartbeat_ms;  // reliable writers' heartbeat period
+  // Observable lane: the writer keeps the last max_samples (KEEP_LAST), so a
+  // reader that does not keep up loses its oldest samples and never holds
+  // write() (readers stay KEEP_ALL).
+  bool writer_keep_last = false;
 };
 
 Settings settings(QosProfile profile) {
@@ -28,11 +32,11 @@ Settings settings(QosProfile profile) {
     case QosProfile::lockstep:
       return {true, true, 1, kLockstepMaxSamples, false, 20};
     case QosProfile::lookahead:
-      return {true, true, 1, kLockstepMaxSamples, true, 20};
+      return {true, true, 1, kLockstepMaxSamples, true, 20, true};
     case QosProfile::batch:
       // A slot holds 64 steps, so acknowledgements can come five times slower;
       // fewer heartbeats wake the recorder less.
-      return {true, true, 1, kBatchMaxSamples, true, 100};
+      return {true, true, 1, kBatchMaxSamples, true, 100, true};
     case QosProfile::best_effort:
       return {false, false, 1, 1, false, 20};
   }
@@ -141,6 +145,10 @@ dds::DataWriterQos writer_qos(QosProfile profile, std::string_view dds_type) {
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
   apply_common(q, s);
   set_type_hash(q, dds_type);
+  if (s.writer_keep_last) {
+    q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+    q.history().depth = s.max_samples;
+  }
   // A full KEEP_ALL history blocks write() this long before it fails.
   q.reliability().max_blocking_time = to_duration(kLockstepMaxBlocking);
   // Synchronous: write() hands the sample to the transport in the calling
@@ -181,7 +189,11 @@ std::string describe_qos(QosProfile profile) {
     << "\n"
     << "resource limits: max_samples " << s.max_samples
     << ", max_instances 1, max_samples_per_instance " << s.max_samples << ", preallocated\n";
-  if (s.reliable && s.keep_all) {
+  if (s.writer_keep_last) {
+    o << "writer history: keep last " << s.max_samples
+      << " (a reader that does not keep up loses its oldest samples, reported by the writer's "
+         "node; it never holds the loop)\n";
+  } else if (s.reliable && s.keep_all) {
     o << "max blocking time: " << kLockstepMaxBlocking.count()
       << " s (publish fails when a reader leaves every slot unacknowledged that long)\n";
   }
@@ -203,8 +215,13 @@ std::string offered_qos_profiles_yaml(QosProfile profile) {
   // for infinite.
   const char* infinite = "    sec: 9223372036\n    nsec: 854775807\n";
   std::ostringstream o;
-  o << "- history: " << (s.keep_all ? "keep_all" : "keep_last") << "\n"
-    << "  depth: " << (s.keep_all ? 0 : s.depth) << "\n"
+  const bool keep_all = s.keep_all && !s.writer_keep_last;
+  o << "- history: " << (keep_all ? "keep_all" : "keep_last") << "\n"
+    << "  depth: "
+    << (keep_all             ? 0
+        : s.writer_keep_last ? s.max_samples
+                             : s.depth)
+    << "\n"
     << "  reliability: " << (s.reliable ? "reliable" : "best_effort") << "\n"
     << "  durability: volatile\n"
     << "  deadline:\n"

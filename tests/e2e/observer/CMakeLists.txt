@@ -49,3 +49,12 @@ if(TARGET cyclone_observer)
   target_compile_definitions(test_ros_distro_e2e PRIVATE
     CYCLONE_OBSERVER="$<TARGET_FILE:cyclone_observer>")
 endif()
+
+# Observers that do not keep up (stalled, 5 ms per sample, SIGSTOPped) beside
+# one that does, on flights of scripts/fly.sh (DDS domains 168-169).
+fahv_add_gtest(test_slow_observer_e2e SOURCES slow_observer_e2e_test.cpp
+  DEPS fahv::flight fahv_test_support LABEL e2e TIMEOUT 600)
+target_include_directories(test_slow_observer_e2e PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+add_dependencies(test_slow_observer_e2e observer_probe plant_node reference_node controller_node
+  recorder_node synthesis_tool fahv_config fahv_bag)
+target_compile_definitions(test_slow_observer_e2e PRIVATE PROBE="$<TARGET_FILE:observer_probe>")

@@ -10,6 +10,12 @@
 // listener, as a slow reader (ros2 topic echo formats every message) does.
 // --watch TOPIC: read and counted like TOPIC, but the probe does not wait for
 // a final state on it (a topic expected to stay silent).
+// --keep-all: the reader keeps all (Fast DDS's default resource limit of 5000
+// samples, as `ros2 topic echo --qos-history keep_all` gets), so a reader that
+// does not take its samples fast enough stops acknowledging them (with
+// --work-us 5000: a 5 ms/sample consumer).
+// --stall: the reader never takes a sample (a paused tool); the probe runs
+// until it is killed.
 // --ros PROFILE: the participant is set up as rmw_fastrtps sets up a ROS 2
 // process (ros_profile() below names the source lines it follows):
 //   humble           ROS 2 Humble with ROS_LOCALHOST_ONLY=1 (the default)
@@ -112,8 +118,9 @@ struct TopicRead {
 template <class T>
 class Listener : public fdds::DataReaderListener {
  public:
-  Listener(TopicRead& out, int work_us) : out_(out), work_us_(work_us) {}
+  Listener(TopicRead& out, int work_us, bool stall) : out_(out), work_us_(work_us), stall_(stall) {}
   void on_data_available(fdds::DataReader* reader) override {
+    if (stall_) return;  // nothing taken: the history fills and acknowledgments stop
     T sample;
     fdds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
@@ -133,6 +140,7 @@ class Listener : public fdds::DataReaderListener {
  private:
   TopicRead& out_;
   int work_us_;
+  bool stall_;
 };
 
 // The participant QoS of a ROS 2 process under rmw_fastrtps, for each
@@ -224,12 +232,11 @@ class GraphReader : public fdds::DataReaderListener {
 };
 
 [[noreturn]] void usage(const char* why) {
-  std::fprintf(
-      stderr,
-      "observer_probe: %s\nusage: observer_probe --domain N --name PARTICIPANT "
-      "[--ros humble|jazzy-localhost|jazzy-subnet] [--depth 10] [--work-us U] [--timeout S] "
-      "[--watch TOPIC]... TOPIC...\n",
-      why);
+  std::fprintf(stderr,
+               "observer_probe: %s\nusage: observer_probe --domain N --name PARTICIPANT "
+               "[--ros humble|jazzy-localhost|jazzy-subnet] [--depth 10] [--keep-all] [--stall] "
+               "[--work-us U] [--timeout S] [--watch TOPIC]... TOPIC...\n",
+               why);
   std::exit(2);
 }
 
@@ -239,6 +246,7 @@ int main(int argc, char** argv) {
   int domain = -1, depth = 10, work_us = 0;
   double timeout_s = 120.0;
   std::string name, profile = "humble";
+  bool keep_all = false, stall = false;
   std::vector<std::string> topics, watched;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -260,6 +268,10 @@ int main(int argc, char** argv) {
       profile = value();
     else if (a == "--watch")
       watched.push_back(value());
+    else if (a == "--keep-all")
+      keep_all = true;
+    else if (a == "--stall")
+      stall = true;
     else if (a.rfind("--", 0) == 0)
       usage(("unknown option " + a).c_str());
     else
@@ -295,6 +307,7 @@ int main(int argc, char** argv) {
   rq.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
   rq.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   rq.history().depth = depth;
+  if (keep_all) rq.history().kind = fdds::KEEP_ALL_HISTORY_QOS;  // resource limits: Fast DDS's
 
   std::vector<std::unique_ptr<TopicRead>> reads;
   std::vector<std::unique_ptr<fdds::DataReaderListener>> listeners;
@@ -309,14 +322,17 @@ int main(int argc, char** argv) {
     fdds::TypeSupport type;
     if (t.find("plant/state") != std::string::npos) {
       type = fdds::TypeSupport(new fahv_msgs::msg::PlantStatePubSubType());
-      listeners.push_back(std::make_unique<Listener<fahv_msgs::msg::PlantState>>(*read, work_us));
+      listeners.push_back(
+          std::make_unique<Listener<fahv_msgs::msg::PlantState>>(*read, work_us, stall));
       read->is_state = true;
     } else if (t.find("control") != std::string::npos) {
       type = fdds::TypeSupport(new fahv_msgs::msg::ControlPubSubType());
-      listeners.push_back(std::make_unique<Listener<fahv_msgs::msg::Control>>(*read, work_us));
+      listeners.push_back(
+          std::make_unique<Listener<fahv_msgs::msg::Control>>(*read, work_us, stall));
     } else if (t.find("reference") != std::string::npos) {
       type = fdds::TypeSupport(new fahv_msgs::msg::ReferencePubSubType());
-      listeners.push_back(std::make_unique<Listener<fahv_msgs::msg::Reference>>(*read, work_us));
+      listeners.push_back(
+          std::make_unique<Listener<fahv_msgs::msg::Reference>>(*read, work_us, stall));
     } else {
       usage(("no type known for topic " + t).c_str());
     }
@@ -344,7 +360,7 @@ int main(int argc, char** argv) {
     }
     const auto last = Clock::time_point(Clock::duration(g_last_data.load()));
     const bool quiet = g_last_data.load() != 0 && Clock::now() - last > std::chrono::seconds(1);
-    if (quiet && (!any_state || all_final)) break;
+    if (quiet && (!any_state || all_final) && !stall) break;
     if (Clock::now() - start > std::chrono::duration<double>(timeout_s)) {
       std::fprintf(stderr, "observer_probe: timed out after %g s\n", timeout_s);
       rc = 1;

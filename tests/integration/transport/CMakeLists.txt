@@ -17,3 +17,6 @@ target_link_libraries(transport_peer_helper PRIVATE fahv::transport fahv::node f
 fahv_add_gtest(test_transport SOURCES transport_test.cpp DEPS fahv::transport fahv::node fahv_test_support LABEL integration TIMEOUT 120)
 add_dependencies(test_transport transport_peer_helper)
 target_compile_definitions(test_transport PRIVATE FAHV_PEER_HELPER="$<TARGET_FILE:transport_peer_helper>")
+
+# Observable-lane writers and slow Fast DDS readers: what each reader missed (DDS domain 198).
+fahv_add_gtest(test_observer_losses SOURCES observer_losses_test.cpp DEPS fahv::transport LABEL integration TIMEOUT 120)
