@@ -5,6 +5,7 @@
 #   app        around main(): exit codes, command line, stop flag, watchdog
 #   model      the FAHV plant, Eq. 1, and its exact Jacobians (no integrator)
 #   sim        integrators of the model over one control period (CVODE, ERK)
+#   theorem1   Theorem 1 (Eq. 19) as a check in double precision, pure Eigen
 #   gains      the gains file: format, reading, provenance
 #   synthesis  trim, linearization, reference model, Theorem 1 LMI, gains
 #   reference  command prefilter and reference model (Eq. 4), Cases I and II
@@ -30,7 +31,7 @@ function(fahv_add_module name)
   set_target_properties(fahv_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-foreach(module config app model sim gains synthesis reference control flight transport recording node campaign)
+foreach(module config app model sim theorem1 gains synthesis reference control flight transport recording node campaign)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fahv/${module}/CMakeLists.txt)
     add_subdirectory(fahv/${module})
   endif()

@@ -4,4 +4,4 @@
 fahv_add_module(synthesis
   SOURCES design_config.cpp trim.cpp linear_system.cpp lqr.cpp reference_model.cpp
           lmi.cpp integral_design.cpp pipeline.cpp report.cpp
-  DEPS fahv::gains fahv::model fahv::config Eigen3::Eigen PkgConfig::IPOPT fahv_csdp fahv_slicot)
+  DEPS fahv::gains fahv::theorem1 fahv::model fahv::config Eigen3::Eigen PkgConfig::IPOPT fahv_csdp fahv_slicot)

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -45,15 +44,6 @@ struct Dims {
         num_vars(num_p + 2) {}
 };
 
-void check_shapes(const Mat& Am, const Mat& B_bar) {
-  if (Am.rows() != Am.cols() || B_bar.rows() != Am.rows() || B_bar.cols() < 1 ||
-      B_bar.cols() >= Am.rows())
-    throw std::invalid_argument("lmi: Am must be n x n and B n x m with 0 < m < n (got " +
-                                std::to_string(Am.rows()) + "x" + std::to_string(Am.cols()) +
-                                " and " + std::to_string(B_bar.rows()) + "x" +
-                                std::to_string(B_bar.cols()) + ")");
-}
-
 // Symmetric basis matrix E for the v-th entry (0-based) of P's upper triangle.
 void p_entry(int n, int v, int& j, int& k) {
   for (j = 0; j < n; ++j) {
@@ -64,18 +54,6 @@ void p_entry(int n, int v, int& j, int& k) {
     }
     v -= row_len;
   }
-}
-
-// The Schur-form matrix F(P, mu) (linear in P and mu).
-Mat lmi_matrix(const Mat& Am, const Mat& Bt, const Mat& P, double mu, double r) {
-  const Eigen::Index n = Am.rows(), nt = Bt.cols();
-  Mat F(nt + n, nt + n);
-  F.topLeftCorner(nt, nt) =
-      Bt.transpose() * (Am * P + P * Am.transpose() + mu * Mat::Identity(n, n)) * Bt;
-  F.topRightCorner(nt, n) = Bt.transpose() * P;
-  F.bottomLeftCorner(n, nt) = P * Bt;
-  F.bottomRightCorner(n, n) = -(mu / (r * r)) * Mat::Identity(n, n);
-  return F;
 }
 
 // ---- owners of CSDP's C allocations ------------------------------------------
@@ -232,49 +210,6 @@ std::mutex& csdp_mutex() {  // CSDP and the stdout redirection are process-globa
 
 }  // namespace
 
-Eigen::MatrixXd null_basis(const Eigen::MatrixXd& B_bar) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B_bar, Eigen::ComputeFullU);
-  return svd.matrixU().rightCols(B_bar.rows() - B_bar.cols());
-}
-
-LmiCheck verify_lmi(const Eigen::MatrixXd& Am, const Eigen::MatrixXd& B_bar,
-                    const Eigen::MatrixXd& P, double mu, double r) {
-  check_shapes(Am, B_bar);
-  if (P.rows() != Am.rows() || P.cols() != Am.rows())
-    throw std::invalid_argument("lmi: P must be n x n like Am");
-  const Eigen::Index n = Am.rows();
-  LmiCheck c;
-  c.mu = mu;
-  const Mat Bt = null_basis(B_bar);
-  const Mat Ps = 0.5 * (P + P.transpose());
-  c.min_eig_P = Eigen::SelfAdjointEigenSolver<Mat>(Ps).eigenvalues().minCoeff();
-  if (mu > 0.0) {
-    const double eps = 1.0 / mu;  // epsilon of Eq. 19
-    const Mat X = Bt.transpose() *
-                  (Am * Ps + Ps * Am.transpose() + eps * r * r * Ps * Ps +
-                   (1.0 / eps) * Mat::Identity(n, n)) *
-                  Bt;
-    c.max_eig_X =
-        Eigen::SelfAdjointEigenSolver<Mat>(0.5 * (X + X.transpose())).eigenvalues().maxCoeff();
-    const Mat F = lmi_matrix(Am, Bt, Ps, mu, r);
-    c.max_eig_lmi =
-        Eigen::SelfAdjointEigenSolver<Mat>(0.5 * (F + F.transpose())).eigenvalues().maxCoeff();
-  }
-  std::ostringstream os;
-  os.precision(6);
-  if (!(mu > 0.0))
-    os << "mu = 1/epsilon = " << mu << " is not positive";
-  else if (!(c.min_eig_P > 0.0))
-    os << "P > 0 violated: min eig(P) = " << c.min_eig_P;
-  else if (!(c.max_eig_X < 0.0))
-    os << "X < 0 (Eq. 19) violated: max eig(X) = " << c.max_eig_X << " (should be < 0)";
-  else if (!(c.max_eig_lmi < 0.0))
-    os << "Schur-form LMI < 0 violated: max eig = " << c.max_eig_lmi << " (should be < 0)";
-  c.diagnostic = os.str();
-  c.passed = c.diagnostic.empty();
-  return c;
-}
-
 namespace {
 
 // Primal data of CSDP: max tr(C X) s.t. tr(A_i X) = a_i, X >= 0; its dual
@@ -304,11 +239,11 @@ std::array<Mat, kNumBlocks> constraint_blocks(const Dims& d, int v, const Mat& A
     Mat E = Mat::Zero(d.n, d.n);
     E(j, k) = 1.0;
     E(k, j) = 1.0;
-    b1 = -lmi_matrix(Am, Bt, E, 0.0, r);
+    b1 = -theorem1::schur_form(Am, Bt, E, 0.0, r);
     b2 = E;
     if (j == k) b3(0, 0) = -1.0;
   } else if (v == d.mu_var) {
-    b1 = -lmi_matrix(Am, Bt, Mat::Zero(d.n, d.n), 1.0, r);
+    b1 = -theorem1::schur_form(Am, Bt, Mat::Zero(d.n, d.n), 1.0, r);
     b3(0, 0) = -1.0;
   } else {  // t
     b1 = -Mat::Identity(d.l, d.l);
@@ -396,7 +331,7 @@ void verify_solution(const Mat& Am, const Mat& B_bar, double r, SdpResult res, L
 
 LmiSolution solve_lmi(const Eigen::MatrixXd& Am, const Eigen::MatrixXd& B_bar, double r,
                       double feasibility_tolerance) {
-  check_shapes(Am, B_bar);
+  theorem1::require_shapes(Am, B_bar);
   LmiSolution sol;
   sol.r = r;
   sol.t_tolerance = feasibility_tolerance * std::min(1.0, 1.0 / (r * r));

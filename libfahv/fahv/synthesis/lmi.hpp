@@ -14,17 +14,15 @@
 #include <string>
 
 #include "fahv/model/state.hpp"
+#include "fahv/theorem1/theorem1.hpp"
 
 namespace fahv::synthesis {
 
-struct LmiCheck {
-  double max_eig_X = 0.0;    ///< X = Bt^T(Am P + P Am^T + eps r^2 P P + eps^-1 I)Bt, eps = 1/mu
-  double max_eig_lmi = 0.0;  ///< of the 16x16 Schur form
-  double min_eig_P = 0.0;
-  double mu = 0.0;
-  bool passed = false;
-  std::string diagnostic;  ///< which constraint failed and by how much ("" if passed)
-};
+// The a-posteriori check lives in fahv/theorem1 (pure Eigen), which every
+// reader of a gains file uses too; these names are the solver's API.
+using theorem1::LmiCheck;
+using theorem1::null_basis;
+using theorem1::verify_lmi;
 
 struct LmiSolution {
   double r = 0.0;
@@ -36,14 +34,6 @@ struct LmiSolution {
   double mu = 0.0;        ///< 1/epsilon, matched to the normalized P_bar
   LmiCheck check;
 };
-
-/// Orthonormal basis of null(B_bar^T) (n x (n - m)), from the SVD.
-Eigen::MatrixXd null_basis(const Eigen::MatrixXd& B_bar);
-
-/// The a-posteriori verification in double precision (scaled coordinates).
-/// Throws std::invalid_argument for inconsistent shapes.
-LmiCheck verify_lmi(const Eigen::MatrixXd& Am_bar, const Eigen::MatrixXd& B_bar,
-                    const Eigen::MatrixXd& P_bar, double mu, double r);
 
 /// One SDP at r. Never throws for infeasibility (feasible = false).
 LmiSolution solve_lmi(const Eigen::MatrixXd& Am_bar, const Eigen::MatrixXd& B_bar, double r,
