@@ -6,7 +6,7 @@
 #   model      the FAHV plant, Eq. 1, and its exact Jacobians (no integrator)
 #   sim        integrators of the model over one control period (CVODE, ERK)
 #   theorem1   Theorem 1 (Eq. 19) as a check in double precision, pure Eigen
-#   gains      the gains file: format, reading, provenance
+#   gains      the gains file: format, reading, provenance, its mathematics re-checked
 #   synthesis  trim, linearization, reference model, Theorem 1 LMI, gains
 #   reference  command prefilter and reference model (Eq. 4), Cases I and II
 #   control    controller interface, registry, ASMC (Eq. 24-25), baseline

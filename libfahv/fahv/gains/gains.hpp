@@ -46,7 +46,7 @@ struct IntegralGains {
   AugMatrix P = AugMatrix::Zero();              ///< P > 0 of Theorem 1, physical units
   double mu = 0.0;                              ///< 1/epsilon of the LMI
   double r = 0.0;                               ///< robustness bound used for P
-  double r_margin = 0.0;                        ///< largest feasible r (bisection)
+  double r_margin = 0.0;                        ///< largest r found feasible, >= r
   AugSurface S = AugSurface::Zero();            ///< S = Bbar^T P^-1, s = S e_a
   InputSquare SB_inv = InputSquare::Zero();     ///< (S Bbar)^-1
   AugSurface SB_inv_S_Am = AugSurface::Zero();  ///< (S Bbar)^-1 S Am_a
@@ -89,7 +89,7 @@ struct Gains {
   model::StateMatrix P = model::StateMatrix::Zero();  ///< P > 0, physical units
   double mu = 0.0;                                    ///< 1/epsilon of the LMI
   double r = 0.0;                                     ///< robustness bound used for P
-  double r_margin = 0.0;                              ///< largest feasible r (bisection)
+  double r_margin = 0.0;  ///< largest r found feasible (bisection, or r itself), >= r
   SurfaceMatrix S = SurfaceMatrix::Zero();            ///< S = B^T P^-1, s = S e
   InputSquare SB_inv = InputSquare::Zero();           ///< (S B)^-1
   SurfaceMatrix SB_inv_S_Am = SurfaceMatrix::Zero();  ///< (S B)^-1 S Am
@@ -109,7 +109,9 @@ struct Gains {
 void write_gains(const Gains& gains, const std::filesystem::path& file);
 
 /// Reads and validates (schema, sizes, finiteness, then the content digest: a
-/// file edited by hand or cut short is refused); errors name file and key.
+/// file edited by hand or cut short is refused, then every relation of the
+/// synthesis re-checked from the file's own matrices, gains_check.hpp: a file
+/// edited and re-hashed is refused); errors name file and key.
 Gains read_gains(const std::filesystem::path& file);
 
 }  // namespace fahv::gains

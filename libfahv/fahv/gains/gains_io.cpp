@@ -16,6 +16,7 @@
 #include "fahv/config/yaml_reader.hpp"
 #include "fahv/gains/file_hash.hpp"
 #include "fahv/gains/gains.hpp"
+#include "fahv/gains/gains_check.hpp"
 
 namespace fahv::gains {
 namespace {
@@ -272,6 +273,9 @@ Gains read_gains(const std::filesystem::path& file) {
            "the SHA-256 of the file's content above it, which is " + actual +
                ": the file was edited by hand or damaged; run synthesis_tool again");
   }
+  // The digest says the bytes are those hashed; the mathematics says they are
+  // gains: a file edited and re-hashed is refused here.
+  check_relations(g, file.string());
   return g;
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -81,7 +82,7 @@ IntegralDesignResult design_integral(const LinearSystem& sys, const ReferenceMod
   g.P = 0.5 * (g.P + g.P.transpose());
   g.mu = res.lmi.mu;
   g.r = r;
-  g.r_margin = res.margin.r_margin;
+  g.r_margin = std::max(res.margin.r_margin, r);  // >= r, as in pipeline.cpp
   // A posteriori: the P written, scaled back, satisfies the LMI at r.
   res.recheck = verify_lmi(Am_s, B_sur, Dx_inv * g.P * Dx_inv, g.mu, r);
   if (!res.recheck.passed)

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -10,6 +11,7 @@
 #include <type_traits>
 
 #include "fahv/gains/file_hash.hpp"
+#include "fahv/gains/gains_check.hpp"
 #include "fahv/gains/provenance.hpp"
 
 namespace fahv::synthesis {
@@ -95,7 +97,9 @@ SurfaceChecks compute_gains(SynthesisReport& rep, double r) {
   g.P = 0.5 * (g.P + g.P.transpose());
   g.mu = rep.lmi.mu;
   g.r = r;
-  g.r_margin = rep.margin.r_margin;
+  // The largest r found feasible: the bisection's, or an absolute lmi.r found
+  // feasible above it. r <= r_margin is a relation every reader checks.
+  g.r_margin = std::max(rep.margin.r_margin, r);
   const model::StateMatrix P_bar_inv = rep.lmi.P_bar.inverse();
   const model::StateMatrix P_inv = Dx_inv * P_bar_inv * Dx_inv;
   g.S = rep.sys.B.transpose() * P_inv;  // S = B^T P^-1 (Eq. 9)
@@ -252,6 +256,8 @@ SynthesisReport synthesize_to_file(const SynthesisOptions& options,
                                    const std::filesystem::path& out) {
   try {
     SynthesisReport rep = run_synthesis(options);
+    // What every reader will check: a file they would refuse is never written.
+    gains::check_relations(rep.gains, out.string());
     gains::write_gains(rep.gains, out);
     return rep;
   } catch (...) {

@@ -12,7 +12,7 @@ target_compile_definitions(test_programs PRIVATE
 # Every bad input of one table against the real programs (issue: none crashes,
 # none is accepted, each gives its exact error).
 fahv_add_gtest(test_bad_inputs SOURCES bad_inputs_test.cpp
-  DEPS fahv::app fahv::recording fahv_test_support LABEL integration TIMEOUT 300)
+  DEPS fahv::app fahv::gains fahv::recording fahv_test_support LABEL integration TIMEOUT 300)
 add_dependencies(test_bad_inputs fahv_config_tool fahv_inprocess plant_node fahv_bag synthesis_tool
   recorder_node fahv_campaign fahv_model_report)
 target_compile_definitions(test_bad_inputs PRIVATE

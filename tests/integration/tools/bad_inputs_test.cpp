@@ -22,6 +22,7 @@
 #include "../recording/synthetic_run.hpp"
 #include "child_process.hpp"
 #include "fahv/app/exit_codes.hpp"
+#include "fahv/gains/file_hash.hpp"
 
 namespace {
 
@@ -63,6 +64,7 @@ struct Case {
   std::function<void(const fs::path&)> prepare = {};       // extra set-up of the case folder
   std::function<std::string(const fs::path&)> after = {};  // "" or what is wrong afterwards
   std::vector<std::string> env = {};                       // NAME=VALUE for the program
+  double within_s = 0.0;  // > 0: the refusal must come within this wall time
 };
 
 constexpr int kUsage = fahv::app::kExitUsage;
@@ -102,6 +104,34 @@ std::string csv_files_left(const fs::path& dir) {
   if (!fs::exists(dir)) return left;
   for (const auto& f : fs::directory_iterator(dir)) left += " " + f.path().filename().string();
   return left.empty() ? "" : "CSV files left behind:" + left;
+}
+
+// The attack of issue 26: the leading digit of the first entry of matrix
+// `key` changed (d -> d + 1) and the content digest recomputed, so that only
+// the gains' mathematics can refuse the file.
+std::function<void(const fs::path&)> rehashed_digit_edit(const std::string& key) {
+  return [key](const fs::path& dir) {
+    std::string text = read(dir / "gains.yaml");
+    const std::string head = "\n" + key + ":\n  - [";
+    auto pos = text.find(head);
+    ASSERT_NE(pos, std::string::npos) << key;
+    pos = text.find_first_of("123456789", pos + head.size());
+    text[pos] = text[pos] == '9' ? '8' : static_cast<char>(text[pos] + 1);
+    const auto digest = text.rfind("\ncontent_sha256: ");
+    ASSERT_NE(digest, std::string::npos);
+    text.resize(digest + 1);
+    text += "content_sha256: \"" + fahv::gains::sha256_text(text) +
+            "\"  # SHA-256 of every byte above this line\n";
+    write(dir / "gains.yaml", text);
+  };
+}
+
+// Nothing written by a refused flight: neither its trace nor its summary.
+std::string outputs_left(const fs::path& dir) {
+  std::string left;
+  for (const char* f : {"trace.csv", "summary.json"})
+    if (fs::exists(dir / f)) left += std::string(" ") + f;
+  return left.empty() ? "" : "written although refused:" + left;
 }
 
 std::vector<Case> table() {
@@ -472,6 +502,40 @@ std::vector<Case> table() {
          const std::string g = read(d / "gains.yaml");
          write(d / "gains.yaml", g.substr(0, g.size() * 2 / 3));
        }},
+      {"gains with one digit of M changed and its digest recomputed",
+       "inprocess",
+       {},
+       inproc({"--horizon", "0.01", "--trace", "{dir}/trace.csv", "--summary-json",
+               "{dir}/summary.json"}),
+       kUsage,
+       "': expected A - Am = B M (Assumption 3, Eq. 4): componentwise relative residual <= "
+       "1e-13",
+       rehashed_digit_edit("M"),
+       outputs_left,
+       {},
+       1.0},
+      {"gains with one digit of P changed and its digest recomputed",
+       "inprocess",
+       {},
+       inproc({"--horizon", "0.01", "--trace", "{dir}/trace.csv", "--summary-json",
+               "{dir}/summary.json"}),
+       kUsage,
+       "': expected S = B^T P^-1 (Eq. 9): ||S P - B^T|| / (||S|| ||P|| + ||B||), scaled <= "
+       "1e-10",
+       rehashed_digit_edit("P"),
+       outputs_left,
+       {},
+       1.0},
+      {"gains with one digit of P changed and its digest recomputed (plant_node)",
+       "plant",
+       {},
+       plant({}),
+       kUsage,
+       "{dir}/gains.yaml: key 'S' = '",
+       rehashed_digit_edit("P"),
+       {},
+       {},
+       1.0},
       {"gains edited by hand: fly.sh's freshness check",
        "synthesis",
        {{"gains", "q: ", "q: 2"}},
@@ -911,14 +975,22 @@ TEST_F(BadInputs, EveryInputOfTheTableGivesItsError) {
       write(f, text);
     }
     if (c.prepare) c.prepare(dir);
+    const auto t0 = std::chrono::steady_clock::now();
     const auto [code, out] = run_case(c, dir);
+    const double took_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (c.within_s > 0.0) {
+      std::printf("  %s: refused in %.3f s\n", c.input.c_str(), took_s);
+      EXPECT_LT(took_s, c.within_s) << c.input;
+    }
     const std::string expected = replace_all(c.error, "{dir}", dir.string());
     const std::string afterwards = c.after ? c.after(dir) : std::string();
     if (code >= 128 || code < 0) {
       ++crashes;
     } else if (code == 0 || code == -2) {
       ++silent;
-    } else if (code == c.code && out.find(expected) != std::string::npos && afterwards.empty()) {
+    } else if (code == c.code && out.find(expected) != std::string::npos && afterwards.empty() &&
+               (c.within_s <= 0.0 || took_s < c.within_s)) {
       ++clear;
     } else {
       ++wrong;
