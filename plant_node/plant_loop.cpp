@@ -153,7 +153,7 @@ flight::RunSummary run_plant_node(const PlantNodeOptions& options) {
   // deletion of the DDS entities).
   flight::RunSummary summary =
       acc.finish(flight::RunMode::kDistributed, plant.end_status(), plant.abort_reason(), wall);
-  trace.reset();  // closes the trace file
+  if (trace) trace->close();  // the last rows' write can fail too (a full disk): it says why
   if (options.on_summary) options.on_summary(summary);
   watchdog.begin_teardown(static_cast<int>(flight::exit_code_of(summary.status)));
   // Let every reader acknowledge the last sample before the writers go away.

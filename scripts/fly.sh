@@ -135,7 +135,16 @@ fi
 mkdir -p "$out/config" "$out/logs" || die "cannot create '$out'"
 out="$(cd "$out" && pwd)"
 # From here on a flight that fails is marked: FAILED in the run folder says why.
-mark_failed() { printf '%s\n' "$*" > "$out/FAILED"; }
+# A full disk (--trace fills it) must not leave FAILED and the node logs empty:
+# each is given 16 KiB reserved beyond its end (fallocate --keep-size) before
+# anything can fill the disk, the logs are appended to, and FAILED is rewritten
+# in place (no truncation that would give its block away), then cut to length.
+reserve() { : >> "$1" && { fallocate -n -l 16384 "$1" 2>/dev/null || true; }; }
+mark_failed() {  # mark_failed LINE...: FAILED holds these lines
+  local text; text="$(printf '%s\n' "$@")"$'\n'
+  printf '%s' "$text" 1<> "$out/FAILED" && truncate -s "$(printf '%s' "$text" | wc -c)" "$out/FAILED"
+}
+reserve "$out/FAILED"
 # Until the flight has ended well, FAILED says the launcher did not see it
 # end: what a killed launcher leaves (its nodes stop with it, PR_SET_PDEATHSIG).
 mark_failed "failed: the launcher (fly.sh, pid $$) ended before the flight did (killed?)"
@@ -230,7 +239,8 @@ common=(--config "$run_config" --gains "$out/gains.yaml" --domain "$domain" --ca
 
 start() {  # start NAME CMD...: in the background, output to logs/NAME.log
   local name="$1"; shift
-  "$@" > "$out/logs/$name.log" 2>&1 &
+  reserve "$out/logs/$name.log"
+  "$@" >> "$out/logs/$name.log" 2>&1 &  # appended: the reserve stays
   pids+=($!); pid_name[$!]="$name"
 }
 
@@ -253,9 +263,10 @@ if wanted plant_node; then
   # The plant's progress lines go to the terminal and to its log.
   plant_extra=()
   ((trace)) && plant_extra=(--trace "$out/trace.csv")
+  reserve "$out/logs/plant_node.log"
   "$build/bin/plant_node" "${common[@]}" --summary-json "$out/summary.json" \
     --summary-txt "$out/summary.txt" "${plant_extra[@]}" \
-    > >(tee "$out/logs/plant_node.log") 2>&1 &
+    > >(tee -a "$out/logs/plant_node.log") 2>&1 &
   pids+=($!); pid_name[$!]="plant_node"
 fi
 ((${#pids[@]})) || { mark_failed "never flown: --only '$only' starts no node"; die "--only '$only' starts no node"; }
@@ -360,16 +371,18 @@ fi
 # A node refusing its inputs (code USAGE) has flown nothing: no export, no plots.
 started=1
 if [[ -n "$failed" ]]; then
+  # The cause in the node's own words: its last line that says what went wrong
+  # (a failed write names its file and the system's reason, e.g. "No space left
+  # on device").
+  cause=$(grep -E "error|fail|lost|missing|silent|timed out|timeout|intruder|watchdog|refus|no (publisher|subscriber)|cannot|No space" \
+    "$out/logs/$failed.log" 2>/dev/null | tail -1 | cut -c1-2000)
   if ((failed_code == FAHV_EXIT_USAGE)); then
     started=0
-    mark_failed "never flown: $failed refused its inputs (code $failed_code, logs/$failed.log)"
+    line="never flown: $failed refused its inputs (code $failed_code, logs/$failed.log)"
   else
-    mark_failed "failed: $failed $failed_why (exit code $failed_code, logs/$failed.log)"
+    line="failed: $failed $failed_why (exit code $failed_code, logs/$failed.log)"
   fi
-  # The cause in the node's own words: its last line that says what went wrong.
-  cause=$(grep -E "error|lost|missing|silent|timed out|timeout|intruder|watchdog|refus|no (publisher|subscriber)" \
-    "$out/logs/$failed.log" 2>/dev/null | tail -1)
-  [[ -n "$cause" ]] && printf 'cause: %s\n' "$cause" >> "$out/FAILED"
+  if [[ -n "$cause" ]]; then mark_failed "$line" "cause: $cause"; else mark_failed "$line"; fi
   say "FAILED: $failed $failed_why (exit code $failed_code); last lines of its log:"
   tail -5 "$out/logs/$failed.log" | sed 's/^/  /' >&2
   for n in plant_node reference_node controller_node recorder_node; do

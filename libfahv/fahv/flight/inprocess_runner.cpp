@@ -51,6 +51,7 @@ RunSummary run_inprocess(const RunConfig& config, const model::VehicleParams& no
     plant.advance(u);
     reference.advance();
   }
+  if (trace) trace->close();  // the last rows' write can fail too (a full disk)
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!failure.empty()) return acc.finish(RunMode::kInProcess, RunStatus::kFailed, failure, wall);

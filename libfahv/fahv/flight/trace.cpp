@@ -22,14 +22,22 @@ TraceWriter::TraceWriter(const std::filesystem::path& file) : file_(file) {
 }
 
 TraceWriter::~TraceWriter() {
-  close();
+  if (f_) std::fclose(f_);  // an unwinding flight: its error is already on its way
 }
 
 void TraceWriter::close() {
-  if (f_) {
-    std::fclose(f_);
-    f_ = nullptr;
-  }
+  if (!f_) return;
+  // The last rows are in the stdio buffer: their write can fail here too.
+  const bool flushed = std::fflush(f_) == 0 && !std::ferror(f_);
+  int err = flushed ? 0 : errno;
+  if (std::fclose(f_) != 0 && err == 0) err = errno;
+  f_ = nullptr;
+  if (err != 0) fail(err);
+}
+
+void TraceWriter::fail(int err) const {
+  throw std::runtime_error(file_.string() + ": write failed (" + std::strerror(err) +
+                           "); the rows before the failure are in the file");
 }
 
 void TraceWriter::write(const StateSample& x, const ReferenceSample& r, const ControlSample* u) {
@@ -44,10 +52,7 @@ void TraceWriter::write(const StateSample& x, const ReferenceSample& r, const Co
   } else {
     std::fputs(",nan,nan,nan,nan,nan\n", f_);
   }
-  if (std::ferror(f_)) {
-    const int err = errno;  // ENOSPC on a full disk, EIO, ...
-    throw std::runtime_error(file_.string() + ": write failed (" + std::strerror(err) + ")");
-  }
+  if (std::ferror(f_)) fail(errno);  // ENOSPC on a full disk, EIO, ...
 }
 
 Trace read_trace(const std::filesystem::path& file) {

@@ -19,10 +19,15 @@ class TraceWriter {
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
   /// One row: state and reference of step k and, if given, the control of step k.
+  /// Throws std::runtime_error naming the file and the system's reason
+  /// (strerror: "No space left on device", ...) when a write fails.
   void write(const StateSample& x, const ReferenceSample& r, const ControlSample* u);
+  /// Flushes and closes; throws like write() when the last rows cannot be written.
   void close();
 
  private:
+  [[noreturn]] void fail(int err) const;
+
   std::filesystem::path file_;
   std::FILE* f_ = nullptr;
 };

@@ -7,3 +7,11 @@ target_include_directories(test_e2e_flight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.
 add_dependencies(test_e2e_flight plant_node reference_node controller_node recorder_node
   synthesis_tool fahv_bag fahv_config_tool fahv_stray_participant observer_probe)
 target_compile_definitions(test_e2e_flight PRIVATE PROBE="$<TARGET_FILE:observer_probe>")
+
+# fly.sh --trace on a full disk (a tmpfs mounted by the test): FAILED names the
+# cause (DDS domain 184).
+fahv_add_gtest(test_e2e_full_disk SOURCES full_disk_e2e_test.cpp
+  DEPS fahv_test_support LABEL e2e TIMEOUT 180)
+target_include_directories(test_e2e_full_disk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+add_dependencies(test_e2e_full_disk plant_node reference_node controller_node synthesis_tool
+  fahv_config_tool)

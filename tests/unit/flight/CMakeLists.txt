@@ -1,4 +1,5 @@
 fahv_add_gtest(test_flight SOURCES run_config_test.cpp summary_test.cpp config_schema_test.cpp result_fields_test.cpp
+  trace_test.cpp
   DEPS fahv::flight fahv::synthesis fahv_test_support LABEL unit)
 # FlightMetrics and the step logic of the three nodes, on the gains of one real
 # synthesis of the shipped files (fahv_synthesis_fixture, tests/unit/synthesis).
