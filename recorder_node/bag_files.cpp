@@ -14,9 +14,11 @@ namespace {
 
 namespace rec = fahv::recording;
 
-rec::BagInfo bag_info(const rec::McapWriter& writer, std::uint64_t epoch_ns) {
+rec::BagInfo bag_info(const rec::McapWriter& writer, std::uint64_t epoch_ns,
+                      const std::map<std::string, std::string>& custom) {
   rec::BagInfo info = rec::bag_info_from_mcap(
       writer.schemas(), writer.channels(), writer.statistics(), writer.path().filename().string());
+  info.custom_data.insert(custom.begin(), custom.end());
   info.custom_data[rec::kTimeBaseKey] = std::to_string(epoch_ns);
   info.custom_data["time_base"] =
       "log time = sim_time_epoch_ns + simulated time; header stamps = simulated time";
@@ -48,17 +50,19 @@ void add_time_base_record(rec::McapWriter& writer, std::uint64_t epoch_ns) {
   writer.add_metadata(rec::kTimeBaseRecord, {{rec::kTimeBaseKey, std::to_string(epoch_ns)}});
 }
 
-void add_rosbag2_record(rec::McapWriter& writer, std::uint64_t epoch_ns) {
+void add_rosbag2_record(rec::McapWriter& writer, std::uint64_t epoch_ns,
+                        const std::map<std::string, std::string>& custom) {
   writer.add_metadata(rec::kRosbag2MetadataName,
-                      rec::rosbag2_metadata_record(bag_info(writer, epoch_ns)));
+                      rec::rosbag2_metadata_record(bag_info(writer, epoch_ns, custom)));
 }
 
-void write_metadata_yaml(const rec::McapWriter& writer, std::uint64_t epoch_ns) {
+void write_metadata_yaml(const rec::McapWriter& writer, std::uint64_t epoch_ns,
+                         const std::map<std::string, std::string>& custom) {
   const auto yaml = metadata_yaml_path(writer.path());
   const auto tmp = yaml.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << rec::metadata_yaml_file(bag_info(writer, epoch_ns));
+    out << rec::metadata_yaml_file(bag_info(writer, epoch_ns, custom));
     out.flush();
     if (!out) throw std::runtime_error("Cannot write '" + tmp + "'.");
   }

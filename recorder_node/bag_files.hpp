@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <string_view>
 
 #include "fahv/recording/mcap_writer.hpp"
 
@@ -25,10 +27,20 @@ void check_metadata_yaml_free(const std::filesystem::path& mcap, bool overwrite)
 /// cut short by a crash still has it).
 void add_time_base_record(recording::McapWriter& writer, std::uint64_t epoch_ns);
 
-/// Writes the "rosbag2" record; call last before close().
-void add_rosbag2_record(recording::McapWriter& writer, std::uint64_t epoch_ns);
+/// The Metadata record that lists every writer seen on a fahvsim topic: key
+/// "source.NNN" = recording::SourceReport::summary_line() (what was recorded
+/// from it and what refused, and why), "refused_samples" = their total,
+/// "flight_id" = the flight's id.
+inline constexpr std::string_view kSourcesRecord = "fahvsim_sources";
 
-/// Writes metadata.yaml for the closed file (a temporary file renamed into place).
-void write_metadata_yaml(const recording::McapWriter& writer, std::uint64_t epoch_ns);
+/// Writes the "rosbag2" record, `custom` added to its custom_data; call last
+/// before close().
+void add_rosbag2_record(recording::McapWriter& writer, std::uint64_t epoch_ns,
+                        const std::map<std::string, std::string>& custom = {});
+
+/// Writes metadata.yaml for the closed file (a temporary file renamed into
+/// place), `custom` added to its custom_data.
+void write_metadata_yaml(const recording::McapWriter& writer, std::uint64_t epoch_ns,
+                         const std::map<std::string, std::string>& custom = {});
 
 }  // namespace fahv::recorder_node

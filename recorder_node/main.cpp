@@ -6,7 +6,19 @@
 //
 //   recorder_node [--domain N] --out FILE.mcap [--topic DDS_OR_ROS_NAME[=TYPE]]...
 //                 [--compression zstd|lz4|none] [--grace S] [--flush-period S] [--overwrite]
-//                 [--bag-metadata]
+//                 [--bag-metadata] [--last-step N] [--lookahead W]
+//
+// Sources (fahv/recording/source_check.hpp): a sample is recorded only from
+// the writer the flight's node has on that topic: its participant announced
+// this flight's id and the topic's publisher name (or, for the rescue of a
+// lost peer's batch feed, the rescuer's, and only once the publisher is lost),
+// its partitions are the flight's, it matched first; and only when its step
+// is within the flight (<= --last-step), increases from that writer and is no
+// further ahead of the other feeds than the reference's look-ahead
+// (--lookahead) and 4 batches. Anything else is refused and counted: a
+// sentence on stderr once per source, and the recording's "fahvsim_sources"
+// Metadata record lists every writer seen (GUID, participant, host, pid,
+// recorded / repeated / refused samples, why).
 //
 // Time: MCAP log time = the run's epoch (wall clock at the first stamped
 // sample minus its stamp; Metadata record "fahvsim") + simulated time; the
@@ -33,6 +45,7 @@
 // any other failure (disk, DDS): kExitInternal.
 #include <CLI/CLI.hpp>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -100,6 +113,14 @@ int main(int argc, char** argv) {
   cli.add_flag("--bag-metadata", options.bag_metadata,
                "also write metadata.yaml beside the file, making its folder a rosbag2 (ROS 2 "
                "Jazzy) bag folder for ros2 bag info/play");
+  cli.add_option("--last-step", options.last_step,
+                 "the flight's last step (loop.horizon_s / loop.control_period_s; fahv_config "
+                 "steps): samples with a higher step are refused")
+      ->check(CLI::Range(std::uint64_t{1}, rn::RecorderOptions::kMaxFlightSteps));
+  cli.add_option("--lookahead", options.lookahead_steps,
+                 "the reference node's look-ahead in steps (fahv_config steps): a feed more than "
+                 "this (plus 4 batches) ahead of the others is refused")
+      ->check(CLI::Range(std::uint64_t{0}, rn::RecorderOptions::kMaxFlightSteps));
   fahv::node::add_flight_network_options(cli, options.participant);
   if (auto code = app::parse_command_line(cli, argc, argv)) return *code;
 

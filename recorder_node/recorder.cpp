@@ -32,6 +32,34 @@ constexpr auto kDrainPeriod = std::chrono::milliseconds(50);
 // then flush) when they have not all left.
 constexpr auto kSurvivorFlushWait = std::chrono::seconds(2);
 
+// Samples per batch message (fahv_msgs/msg/*Batch), and what a survivor keeps
+// of its lost peer's samples to re-send (node/rescue_feed.hpp: four batches).
+constexpr std::uint64_t kBatchSamples = 64;
+constexpr std::uint64_t kRescueKept = 4 * kBatchSamples;
+// How far past the reference's look-ahead a feed may be ahead of the others:
+// the batches still on their way (one per feed being filled, one in flight).
+constexpr std::uint64_t kLeadSlack = 4 * kBatchSamples;
+
+// What the source check needs of a writer, from discovery.
+rec::WriterFacts facts_of(const tr::WriterSource& w) {
+  rec::WriterFacts f;
+  f.guid = tr::guid_text(w.guid);
+  f.participant_guid = tr::guid_prefix_text(w.guid);
+  f.trusted = w.trusted;
+  if (w.participant) {
+    f.discovered = true;
+    f.participant = w.participant->name;
+    f.flight = w.participant->flight;
+    f.host = w.participant->host;
+    f.pid = w.participant->pid;
+  }
+  if (w.writer) {
+    f.partitions_known = true;
+    f.partitions = w.writer->partitions;
+  }
+  return f;
+}
+
 // Where the uint64 "step" of a fahvsim type is in its CDR body, if it has one.
 std::optional<std::size_t> step_offset_of(const std::string& ros_type) {
   try {
@@ -76,6 +104,9 @@ Recorder::Recorder(const RecorderOptions& options)
     : writer_(options.out, options.mcap),
       participant_(options.domain, std::string(tr::node::recorder), options.participant),
       discovery_(participant_),
+      sources_(
+          options.participant.flight_id,
+          rec::SourceLimits{options.last_step, options.lookahead_steps + kLeadSlack, kRescueKept}),
       // Where the run's final state shows; the offset follows the .msg, so a
       // changed PlantState layout cannot silently break the end detection.
       plant_status_offset_(rec::plant_state_status_offset(rec::default_idl_dir())),
@@ -84,8 +115,10 @@ Recorder::Recorder(const RecorderOptions& options)
   bag_metadata_ = options.bag_metadata;
   if (bag_metadata_) check_metadata_yaml_free(writer_.path(), options.mcap.overwrite);
   participant_.set_peer_callback([this](const tr::PeerEvent& e) {
+    if (e.kind == tr::PeerEvent::Kind::discovered) return;
+    std::lock_guard lock(peer_mutex_);
+    lost_prefixes_.insert(e.guid_prefix);
     if (e.kind == tr::PeerEvent::Kind::dropped && is_lockstep_node(e.name)) {
-      std::lock_guard lock(peer_mutex_);
       if (dropped_.empty()) dropped_at_ = Clock::now();
       dropped_.insert(e.name);
     }
@@ -140,8 +173,11 @@ int Recorder::run() {
       last_data = now;
       any_data = true;
     }
+    admit_new_writers();  // after the take: every sample's writer has matched
     for (Item& item : batch) write(item);
     batch.clear();
+    release_held(false);
+    print_source_notes();
     if (now - last_flush >= flush_period_) {
       writer_.flush_chunk();
       last_flush = now;
@@ -153,20 +189,45 @@ int Recorder::run() {
     }
   }
   // Readers first (no more callbacks), then everything still queued.
+  admit_new_writers();
   for (auto& s : streams_) s.reader.reset();
   queue_.take_all(batch);
   for (Item& item : batch) write(item);
+  release_held(true);
+  print_source_notes();
   const std::uint64_t epoch = epoch_ns_.value_or(0);
-  add_rosbag2_record(writer_, epoch);
+  // Every writer seen on a fahvsim topic, what was recorded from it and what
+  // refused (source_check.hpp), one line each.
+  std::map<std::string, std::string> report{
+      {"flight_id", participant_.flight_id()},
+      {"refused_samples", std::to_string(sources_.refused_total())}};
+  for (std::size_t i = 0; i < sources_.sources().size(); ++i) {
+    char key[32];
+    std::snprintf(key, sizeof key, "source.%03zu", i);
+    report[key] = sources_.sources()[i].summary_line();
+  }
+  writer_.add_metadata(std::string(kSourcesRecord), report);
+  const std::map<std::string, std::string> custom{
+      {"fahvsim_refused_samples", std::to_string(sources_.refused_total())}};
+  add_rosbag2_record(writer_, epoch, custom);
   writer_.close();
-  if (bag_metadata_) write_metadata_yaml(writer_, epoch);
+  if (bag_metadata_) write_metadata_yaml(writer_, epoch, custom);
   std::string counts;
   for (const auto& s : streams_) {
     counts += (counts.empty() ? "" : ", ") + s.ros_topic + " " + std::to_string(s.count);
-    if (s.repeated > 0) counts += " (" + std::to_string(s.repeated) + " repeated steps left out)";
+    const std::uint64_t repeated = s.feed ? sources_.repeated(*s.feed) : 0;
+    if (repeated > 0) counts += " (" + std::to_string(repeated) + " repeated steps left out)";
   }
-  std::fprintf(stderr, "recorder_node: %s; wrote %s (%s).\n", reason.c_str(),
-               writer_.path().c_str(), counts.c_str());
+  std::string refused;
+  if (sources_.refused_total() > 0) {
+    std::size_t n = 0;
+    for (const auto& src : sources_.sources()) n += src.refused > 0 ? 1 : 0;
+    refused = "; refused " + std::to_string(sources_.refused_total()) + " sample(s) from " +
+              std::to_string(n) + " source(s), listed in its " + std::string(kSourcesRecord) +
+              " record";
+  }
+  std::fprintf(stderr, "recorder_node: %s; wrote %s (%s)%s.\n", reason.c_str(),
+               writer_.path().c_str(), counts.c_str(), refused.c_str());
   return exit_code;
 }
 
@@ -239,6 +300,13 @@ void Recorder::add_stream(const std::string& dds, const std::string& type, tr::Q
   s.plant_state = dds == tr::topic::plant_state.dds_name;
   s.clock = dds == tr::topic::clock.dds_name;
   if (fahvsim) s.step_offset = step_offset_of(ros_type);
+  if (const auto t = tr::find_topic(dds); fahvsim && t) {
+    // The topic the reader subscribes to, its publisher and its rescuer.
+    s.feed = sources_.add_feed(
+        {batch ? std::string(batch->ros_name) : s.ros_topic, std::string(t->publisher),
+         batch ? std::string(tr::topic::rescuer_of(batch->dds_name)) : std::string(),
+         s.step_offset.has_value()});
+  }
   s.channel = writer_.add_channel(schema_for(ros_type), s.ros_topic, "cdr",
                                   {{"offered_qos_profiles", tr::offered_qos_profiles_yaml(profile)},
                                    {"topic_type_hash", type_hash_of(ros_type)}});
@@ -273,12 +341,97 @@ void Recorder::resolve_pending() {
 
 void Recorder::write(Item& item) {
   Stream& s = streams_[item.stream];
-  if (s.batch_type.empty()) {
+  if (!s.feed) {  // another program's topic (--topic): recorded as it comes
     write_one(s, item.sample.data, item.sample.reception_ns);
     return;
   }
-  for (const auto& one : tr::split_batch(s.batch_type, item.sample.data))
-    write_one(s, one, item.sample.reception_ns);
+  const std::size_t source = admit(s, item.sample.writer);
+  if (s.batch_type.empty()) {
+    check_one(s, source, std::move(item.sample.data), item.sample.reception_ns);
+    return;
+  }
+  std::vector<std::vector<std::byte>> samples;
+  try {
+    samples = tr::split_batch(s.batch_type, item.sample.data);
+  } catch (const std::exception& e) {
+    sources_.refuse_message(source, e.what());
+    return;
+  }
+  for (auto& one : samples) check_one(s, source, std::move(one), item.sample.reception_ns);
+}
+
+void Recorder::check_one(Stream& s, std::size_t source, std::vector<std::byte>&& d,
+                         std::int64_t reception_ns) {
+  std::optional<std::uint64_t> step;
+  if (s.step_offset) step = uint64_at(d, *s.step_offset);
+  switch (sources_.check(source, step)) {
+    case rec::Verdict::record:
+      write_one(s, d, reception_ns);
+      break;
+    case rec::Verdict::held:
+      s.held.push_back({source, std::move(d), reception_ns});
+      break;
+    case rec::Verdict::repeated:
+    case rec::Verdict::refused:
+      break;
+  }
+}
+
+std::size_t Recorder::admit(Stream& s, const tr::Guid& writer) {
+  if (auto known = sources_.find(*s.feed, tr::guid_text(writer))) return *known;
+  return sources_.admit(*s.feed, facts_of(discovery_.source(writer)));
+}
+
+// The writers matched since the last cycle, in match order: the first of a
+// role on a feed is the flight's (as the nodes decide, transport/endpoint.cpp).
+void Recorder::admit_new_writers() {
+  for (Stream& s : streams_) {
+    if (!s.feed || !s.reader) continue;
+    for (const tr::Guid& g : s.reader->take_new_matches()) admit(s, g);
+  }
+}
+
+// A feed's rescuer (node/rescue_feed.hpp) re-sends a lost publisher's last
+// samples: they are held until this recorder has seen the publisher lost too
+// (its lease expires here about when the survivor notices), then checked as
+// any sample; at the end, what is still held was sent while the publisher was
+// alive and is refused.
+void Recorder::release_held(bool end_of_run) {
+  std::vector<std::string> lost_names;
+  bool names_read = false;
+  for (Stream& s : streams_) {
+    if (!s.feed) continue;
+    const std::size_t feed = *s.feed;
+    if (!sources_.is_publisher_lost(feed)) {
+      bool lost = false;
+      if (const auto prefix = sources_.publisher_participant(feed)) {
+        std::lock_guard lock(peer_mutex_);
+        lost = lost_prefixes_.count(*prefix) > 0;
+      } else if (!s.held.empty()) {  // its publisher never matched: lost by name
+        if (!names_read) lost_names = participant_.lost_peers();
+        names_read = true;
+        lost = std::find(lost_names.begin(), lost_names.end(), sources_.feed(feed).publisher) !=
+               lost_names.end();
+      }
+      if (lost) sources_.publisher_lost(feed);
+    }
+    if (s.held.empty()) continue;
+    if (sources_.is_publisher_lost(feed)) {
+      std::vector<Stream::Held> held = std::move(s.held);
+      s.held.clear();
+      for (Stream::Held& h : held) check_one(s, h.source, std::move(h.data), h.reception_ns);
+    } else if (end_of_run) {
+      std::map<std::size_t, std::uint64_t> per_source;
+      for (const Stream::Held& h : s.held) ++per_source[h.source];
+      for (const auto& [source, n] : per_source) sources_.refuse_held(source, n);
+      s.held.clear();
+    }
+  }
+}
+
+void Recorder::print_source_notes() {
+  for (const std::string& note : sources_.take_notes())
+    std::fprintf(stderr, "recorder_node: %s.\n", note.c_str());
 }
 
 void Recorder::write_one(Stream& s, const std::vector<std::byte>& d, std::int64_t reception_ns) {
@@ -295,14 +448,6 @@ void Recorder::write_one(Stream& s, const std::vector<std::byte>& d, std::int64_
   if (!t && last_clock_ns_) t = last_clock_ns_;
   const std::uint64_t time =
       t.value_or(static_cast<std::uint64_t>(std::max<std::int64_t>(0, reception_ns)));
-  if (s.step_offset) {
-    const auto step = uint64_at(d, *s.step_offset);
-    if (step && s.last_step && *step <= *s.last_step) {
-      ++s.repeated;
-      return;
-    }
-    if (step) s.last_step = step;
-  }
   writer_.write(s.channel, ++s.sequence, time, time, d);
   ++s.count;
   if (s.plant_state && rec::uint8_at(d, plant_status_offset_).value_or(0) != 0) final_seen_ = true;

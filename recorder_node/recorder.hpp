@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fahv/recording/mcap_writer.hpp"
+#include "fahv/recording/source_check.hpp"
 #include "fahv/transport/participant.hpp"
 #include "fahv/transport/raw_reader.hpp"
 #include "fahv/transport/ros_graph.hpp"
@@ -30,6 +31,15 @@ struct RecorderOptions {
   double flush_period_s = 0.5;
   transport::ParticipantOptions participant;  // flight id, namespace, network
   bool bag_metadata = false;  // write metadata.yaml beside the file (a rosbag2 bag folder)
+  // The flight's last step (loop.horizon_s / loop.control_period_s): samples
+  // with a higher step are refused. Default: the most any configuration allows.
+  std::uint64_t last_step = kMaxFlightSteps;
+  // The reference node's look-ahead (2 clock periods, in steps): how far a
+  // feed may run ahead of the others, plus a few batches.
+  std::uint64_t lookahead_steps = kDefaultLookaheadSteps;
+
+  static constexpr std::uint64_t kMaxFlightSteps = 100'000'000;  // flight::kMaxSteps
+  static constexpr std::uint64_t kDefaultLookaheadSteps = 10'000;
 };
 
 class Recorder {
@@ -68,8 +78,14 @@ class Recorder {
     /// of a lost peer's samples (lockstep/rescue_feed.hpp) overlaps what the
     /// peer sent itself.
     std::optional<std::size_t> step_offset;
-    std::optional<std::uint64_t> last_step;
-    std::uint64_t repeated = 0;  ///< samples of a step already recorded
+    /// Its feed in sources_ (fahvsim topics): whose samples are recorded.
+    std::optional<std::size_t> feed;
+    struct Held {
+      std::size_t source;
+      std::vector<std::byte> data;
+      std::int64_t reception_ns;
+    };
+    std::vector<Held> held;  ///< a rescuer's samples until the publisher is lost
     std::unique_ptr<transport::RawReader> reader;
   };
 
@@ -84,7 +100,13 @@ class Recorder {
                   std::optional<transport::TopicInfo> batch = std::nullopt);
   void resolve_pending();
   void write(Item& item);
+  void check_one(Stream& s, std::size_t source, std::vector<std::byte>&& d,
+                 std::int64_t reception_ns);
   void write_one(Stream& s, const std::vector<std::byte>& d, std::int64_t reception_ns);
+  void admit_new_writers();
+  std::size_t admit(Stream& s, const transport::Guid& writer);
+  void release_held(bool end_of_run);
+  void print_source_notes();
   std::optional<std::string> end_reason(Clock::time_point now, Clock::time_point last_data,
                                         bool any_data, int& exit_code) const;
   bool all_writers_gone() const;
@@ -97,6 +119,7 @@ class Recorder {
   SampleQueue queue_;
   std::vector<Stream> streams_;  // readers are destroyed before the queue
   std::vector<PendingTopic> pending_;
+  recording::SourceCheck sources_;  // which writers' samples are recorded
   std::map<std::string, std::uint16_t> schemas_;
   std::size_t plant_status_offset_;  // PlantState.status in the CDR body, from the .msg
   std::optional<std::uint64_t> last_clock_ns_;
@@ -110,7 +133,8 @@ class Recorder {
   Clock::duration flush_period_;
   mutable std::mutex peer_mutex_;
   std::set<std::string> dropped_;
-  Clock::time_point dropped_at_{};  ///< when the first lockstep peer was dropped
+  std::set<std::string> lost_prefixes_;  ///< GUID prefixes of flight peers removed or dropped
+  Clock::time_point dropped_at_{};       ///< when the first lockstep peer was dropped
 };
 
 }  // namespace fahv::recorder_node

@@ -24,8 +24,9 @@
 # /fahv/monitor/reference, /fahv/monitor/control), so it misses nothing.
 # --security DIR: DDS-Security with the files scripts/make_security.sh made
 # in DIR (every node authenticated, discovery and data encrypted, each node
-# allowed its own topics only); a node refuses to start (exit code 2) naming a
-# missing or invalid file.
+# allowed its own topics only, in the partitions of the flight DIR was made
+# for: DIR/flight_id is the flight's id, and another --flight-id is refused);
+# a node refuses to start (exit code 2) naming a missing or invalid file.
 #
 # Synthesis runs first when the gains are missing or stale (their recorded input
 # hashes differ from the vehicle and design files). A process that fails makes
@@ -84,17 +85,25 @@ done
 [[ -f "$config" ]] || die "configuration file '$config' is not a regular file (a directory, device or FIFO)"
 [[ "$domain" =~ ^(0|[1-9][0-9]{0,2})$ ]] && ((10#$domain <= 232)) ||
   die "--domain '$domain': expected a decimal integer 0..232 (no leading zero)"
+if [[ -n "$security" ]]; then
+  [[ -d "$security" ]] ||
+    die "--security '$security': no such folder (make it with scripts/make_security.sh '$security')"
+  security="$(cd "$security" && pwd)"
+  # The permissions name the flight's partitions (make_security.sh --flight-id).
+  [[ -f "$security/flight_id" ]] ||
+    die "--security '$security': no flight_id file (made by an older make_security.sh: make the folder again)"
+  sec_flight="$(<"$security/flight_id")"
+  if [[ -n "$flight_id" && "$flight_id" != "$sec_flight" ]]; then
+    die "--flight-id '$flight_id': the security folder '$security' is for flight '$sec_flight' (its permissions allow that flight's partitions only; make_security.sh DIR --flight-id $flight_id)"
+  fi
+  flight_id="$sec_flight"
+fi
 # A flight id: a ROS 2 name token (letters, digits, '_'; a letter first), unique per flight.
 if [[ -z "$flight_id" ]]; then
   flight_id="f$(date -u +%Y%m%d%H%M%S)_$$_$RANDOM"
 fi
 [[ "$flight_id" =~ ^[A-Za-z][A-Za-z0-9_]{0,39}$ ]] ||
   die "--flight-id '$flight_id': expected 1-40 letters, digits or '_', starting with a letter"
-if [[ -n "$security" ]]; then
-  [[ -d "$security" ]] ||
-    die "--security '$security': no such folder (make it with scripts/make_security.sh '$security')"
-  security="$(cd "$security" && pwd)"
-fi
 wanted() {  # wanted NODE: is NODE started here (--only)?
   [[ -z "$only" ]] || [[ ",$only," == *",$1,"* ]]
 }
@@ -149,6 +158,13 @@ design="$out/config/design.yaml"
 if ((${#set_args[@]})); then
   printf '%s %s\n' "${set_args[@]}" > "$out/config/overrides.txt"
 fi
+# The flight's last step and the reference's look-ahead, for the recorder's
+# check of its sources (it refuses steps beyond the flight or far ahead).
+steps_args=("${set_args[@]}")
+[[ -n "$horizon" ]] && steps_args+=(--horizon "$horizon")
+read -r last_step lookahead < <("$fahv_config" steps "$run_config" "${steps_args[@]}") &&
+  [[ "$last_step" =~ ^[0-9]+$ && "$lookahead" =~ ^[0-9]+$ ]] || {
+  mark_failed "never flown: fahv_config steps failed"; die "cannot read the flight's steps from $run_config"; }
 
 # --- gains: synthesize when missing or stale ----------------------------------
 synth="$build/bin/synthesis_tool"
@@ -245,7 +261,7 @@ fi
 t0=$(date +%s.%N)
 if ((record)) && wanted recorder_node; then
   start recorder_node "$recorder" --domain "$domain" --out "$out/recording.mcap" --bag-metadata \
-    "${net[@]}"
+    --last-step "$last_step" --lookahead "$lookahead" "${net[@]}"
 fi
 wanted reference_node && start reference_node "$build/bin/reference_node" "${common[@]}"
 wanted controller_node && start controller_node "$build/bin/controller_node" "${common[@]}"

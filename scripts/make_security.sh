@@ -2,7 +2,7 @@
 # make_security.sh: the DDS-Security files of a flight (Fast DDS builtin
 # plugins PKI-DH, Access-Permissions, AES-GCM-GMAC), made with openssl only.
 #
-#   scripts/make_security.sh DIR [--observer NAME]... [--days N]
+#   scripts/make_security.sh DIR [--flight-id ID] [--observer NAME]... [--days N]
 #
 # DIR gets
 #   identity_ca.cert.pem        CA of the participants' identities (ECDSA P-256)
@@ -15,7 +15,16 @@
 #                               plant_node reference_node controller_node recorder_node
 #                               and each --observer NAME
 #   NODE/permissions.xml, .p7s  what NODE may publish and subscribe to (its own
-#                               topics only, see below)
+#                               topics only, see below), in the partitions of
+#                               flight ID only: "" (the default partition, where
+#                               ROS 2 readers and the observable writers are),
+#                               "fahv.ID" and "fahv_lockstep.ID"
+#                               (transport/participant.hpp), so that no identity
+#                               can publish into another flight or into a
+#                               wildcard partition such as "fahv.*"
+#   flight_id                   ID (default: "default", the nodes' flight id
+#                               without --flight-id); fly.sh --security DIR flies
+#                               that flight
 #   private/*.key.pem           the two CA keys (keep them, or move them away once
 #                               every identity is made: the nodes never read them)
 # The .p7s files are the XML signed by the permissions CA (openssl smime -sign
@@ -36,9 +45,13 @@ set -euo pipefail
 die() { printf 'make_security: error: %s\n' "$*" >&2; exit 2; }
 usage() { sed -n '5,5p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
-dir="" days=3650 observers=()
+dir="" days=3650 observers=() flight_id=""
 while (($#)); do
   case "$1" in
+    --flight-id)
+      [[ "${2:-}" =~ ^[A-Za-z][A-Za-z0-9_]{0,39}$ ]] ||
+        die "--flight-id '${2:-}': expected 1-40 letters, digits or '_', starting with a letter"
+      flight_id="$2"; shift ;;
     --observer)
       [[ "${2:-}" =~ ^[A-Za-z][A-Za-z0-9_]{0,62}$ ]] ||
         die "--observer '${2:-}': expected a participant name (letters, digits, '_', a letter first)"
@@ -59,7 +72,7 @@ for o in "${observers[@]}"; do
   for n in "${nodes[@]}"; do [[ "$o" != "$n" ]] || die "--observer '$o' is a node name"; done
 done
 identities=("${nodes[@]}" "${observers[@]}")
-ca_files=(identity_ca.cert.pem permissions_ca.cert.pem governance.xml governance.p7s
+ca_files=(identity_ca.cert.pem permissions_ca.cert.pem governance.xml governance.p7s flight_id
           private/identity_ca.key.pem private/permissions_ca.key.pem)
 identity_files=(cert.pem key.pem permissions.xml permissions.p7s)
 
@@ -80,10 +93,20 @@ elif ((${#missing_ca[@]} || ${#partial_ids[@]})); then
   missing=("${missing_ca[@]}" "${partial_ids[@]}")
   die "'$dir' has part of the security files only; missing: ${missing[*]}" \
       "(remove the folder or choose another; nothing was changed)"
-elif ((${#missing_ids[@]} == 0)); then
-  printf 'make_security: %s is complete (%s); nothing to do\n' "$dir" "${identities[*]}"
-  exit 0
 fi
+# One flight per folder: its permissions name that flight's partitions.
+if ((!fresh)); then
+  made_for="$(<"$dir/flight_id")"
+  [[ -z "$flight_id" || "$flight_id" == "$made_for" ]] ||
+    die "--flight-id '$flight_id': '$dir' was made for flight '$made_for' (its identities' permissions name that flight's partitions; choose another folder)"
+  flight_id="$made_for"
+  if ((${#missing_ids[@]} == 0)); then
+    printf 'make_security: %s is complete (%s; flight %s); nothing to do\n' "$dir" \
+      "${identities[*]}" "$flight_id"
+    exit 0
+  fi
+fi
+[[ -n "$flight_id" ]] || flight_id=default
 
 umask 077
 mkdir -p "$dir/private"
@@ -192,9 +215,14 @@ topics_xml() {  # topics_xml publishes|subscribes NODE
   echo "        <topics>"
   "$1" "$2" | while read -r t; do echo "          <topic>$t</topic>"; done
   echo "        </topics>"
-  # Every partition: the default one (ROS 2 readers), fahv.<flight> and
-  # fahv_lockstep.<flight> (participant.hpp).
-  echo "        <partitions><partition>*</partition></partitions>"
+  # The flight's partitions only (participant.hpp): the default one (ROS 2
+  # readers, the observable writers, ros_discovery_info), fahv.<flight> and
+  # fahv_lockstep.<flight>. Fast DDS 2.9 requires each partition of an
+  # endpoint to match one of these patterns (Permissions.cpp check_rule:
+  # StringMatching::matchPattern(permitted, partition)), locally when the
+  # endpoint is created and remotely when it is discovered, so "fahv.*" or
+  # "fahv.OTHER" is refused. The flight id has no '*' or '?' to widen them.
+  echo "        <partitions><partition></partition><partition>fahv.$flight_id</partition><partition>fahv_lockstep.$flight_id</partition></partitions>"
 }
 write_identity() {  # write_identity NAME
   local id="$1" d="$dir/$1"
@@ -245,11 +273,12 @@ if ((fresh)); then
   make_ca identity_ca "/O=fahvsim/CN=fahvsim identity CA"
   make_ca permissions_ca "/O=fahvsim/CN=fahvsim permissions CA"
   write_governance
+  printf '%s\n' "$flight_id" > "$dir/flight_id"
   missing_ids=("${identities[@]}")
 fi
 for id in "${missing_ids[@]}"; do write_identity "$id"; done
 # The nodes read everything but the CA keys: readable by this user only.
 chmod 700 "$dir/private"
-printf 'make_security: %s: %s (identities: %s)\n' "$dir" \
+printf 'make_security: %s: %s (identities: %s; flight %s)\n' "$dir" \
   "$( ((fresh)) && echo "made a CA, governance and permissions" || echo "added identities")" \
-  "${missing_ids[*]}"
+  "${missing_ids[*]}" "$flight_id"

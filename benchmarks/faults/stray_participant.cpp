@@ -6,6 +6,12 @@
 //                           leaves (deletes its participant) after --duration
 //   --role slow-observer    reads /fahv/plant/state on the observable lane,
 //                           --delay-ms per sample (a slow ROS 2 subscriber)
+//   --role batch-writer     forges batch samples for the recorder: one
+//                           PlantStateBatch (or --feed control: ControlBatch)
+//                           of one sample every 10 ms on its batch feed, steps
+//                           --step, --step + 1, ...; with --partition P
+//                           (repeatable) its publisher is in those partitions
+//                           (e.g. "fahv.*") instead of the flight's
 //   --lane observable       control-writer / lockstep-reader on the observable
 //                           lane instead (/fahv/control, /fahv/plant/state)
 //   --blind                 control-writer: publish even when no reader matched
@@ -13,8 +19,9 @@
 // with --security DIR as the node of its --name would (its own certificate
 // and permissions, or a stranger's), prints
 //   received R published P matched M
-// (M: the most remote endpoints matched at once) and exits after --duration
-// seconds (or on SIGTERM). An endpoint that cannot be created (a permission
+// (M: the most remote endpoints matched at once; P: samples) and exits after
+// --duration seconds (or on SIGTERM); a batch-writer first waits up to 1 s for
+// its readers' acknowledgments. An endpoint that cannot be created (a permission
 // denied under DDS-Security) is printed as "refused: ..." with 0 counts, exit 3.
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -22,15 +29,74 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <functional>
+#include <stdexcept>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "fahv/app/signals.hpp"
 #include "fahv/node/message_conversion.hpp"
 #include "fahv/node/network_cli.hpp"
 #include "fahv/transport/endpoint.hpp"
+#include "fahv/transport/qos.hpp"
 #include "fahv/transport/raw_reader.hpp"
 
 namespace ft = fahv::transport;
+namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+
+// The forged batches of --role batch-writer: one sample each, steps from
+// `first_step` up, in `partitions` (empty: the flight's observable publisher).
+template <class Batch>
+void forge_batches(ft::Participant& participant, const std::vector<std::string>& partitions,
+                   std::uint64_t first_step, const std::function<bool()>& running, long& published,
+                   std::size_t& matched) {
+  using Traits = ft::MessageTraits<Batch>;
+  auto& core = *participant.core();
+  fdds::Publisher* publisher = &core.publisher();
+  if (!partitions.empty()) {
+    fdds::PublisherQos q = fdds::PUBLISHER_QOS_DEFAULT;
+    for (const auto& p : partitions) q.partition().push_back(p.c_str());
+    publisher = core.participant().create_publisher(q, nullptr);
+    if (publisher == nullptr) throw std::runtime_error("could not create the publisher");
+  }
+  const std::string type = typename Traits::PubSubType().getName();
+  fdds::Topic& topic = core.topic(Traits::topic.dds_name, type, Traits::topic.qos);
+  fdds::DataWriter* writer =
+      publisher->create_datawriter(&topic, ft::writer_qos(Traits::topic.qos, type), nullptr);
+  if (writer == nullptr) {
+    throw std::runtime_error(std::string("could not create a writer on ") +
+                             std::string(Traits::topic.dds_name) + " (partitions " +
+                             (partitions.empty() ? std::string("of the flight") : partitions[0]) +
+                             ")");
+  }
+  Batch batch;
+  batch.count(1);
+  std::uint64_t step = first_step;
+  while (running()) {
+    fdds::PublicationMatchedStatus st;
+    writer->get_publication_matched_status(st);
+    matched = std::max(matched, static_cast<std::size_t>(st.current_count));
+    if (st.current_count > 0) {
+      auto& sample = batch.samples()[0];
+      sample.step(step++);
+      sample.t(0.001 * static_cast<double>(step));
+      if (writer->write(&batch)) ++published;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  publisher->delete_datawriter(writer);
+  if (publisher != &core.publisher()) core.participant().delete_publisher(publisher);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"a participant that intrudes on a flight (tests)", "fahv_stray_participant"};
@@ -43,13 +109,21 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain)->required();
   app.add_option("--role", role)
       ->required()
-      ->check(CLI::IsMember({"control-writer", "lockstep-reader", "slow-observer"}));
+      ->check(
+          CLI::IsMember({"control-writer", "lockstep-reader", "slow-observer", "batch-writer"}));
   app.add_option("--name", name, "participant name");
   app.add_option("--duration", duration_s, "seconds before it leaves");
   app.add_option("--delay-ms", delay_ms, "slow-observer: milliseconds per sample");
   app.add_option("--lane", lane_name, "control-writer / lockstep-reader: the lane")
       ->check(CLI::IsMember({"lockstep", "observable"}));
   app.add_flag("--blind", blind, "control-writer: publish whether matched or not");
+  std::string feed = "plant_state";
+  std::uint64_t first_step = 1'000'000'000;
+  std::vector<std::string> partitions;
+  app.add_option("--feed", feed, "batch-writer: the batch feed")
+      ->check(CLI::IsMember({"plant_state", "control"}));
+  app.add_option("--step", first_step, "batch-writer: the first forged step");
+  app.add_option("--partition", partitions, "batch-writer: its publisher's partitions");
   fahv::node::add_flight_network_options(app, options);
   CLI11_PARSE(app, argc, argv);
   fahv::app::install_stop_signals();
@@ -82,6 +156,14 @@ int main(int argc, char** argv) {
           ++u.step;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    } else if (role == "batch-writer") {
+      if (feed == "control") {
+        forge_batches<fahv_msgs::msg::ControlBatch>(participant, partitions, first_step, running,
+                                                    published, matched);
+      } else {
+        forge_batches<fahv_msgs::msg::PlantStateBatch>(participant, partitions, first_step, running,
+                                                       published, matched);
       }
     } else if (role == "lockstep-reader") {
       ft::Reader<fahv_msgs::msg::PlantState> reader(participant, lane);

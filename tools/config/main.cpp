@@ -8,6 +8,11 @@
 //                                         controller's settings against those gains
 //                                         as controller_node configures it
 //   fahv_config get FILE KEY.PATH         print one scalar, e.g. controller.name
+//   fahv_config steps SIM.yaml [--horizon S] [--set K=V]...
+//                                         print "LAST_STEP LOOKAHEAD": the flight's
+//                                         last step and the reference's look-ahead
+//                                         in steps, as the nodes compute them (what
+//                                         fly.sh hands recorder_node)
 //   fahv_config snapshot SIM.yaml DIR     copy the run configuration and the
 //                                         vehicle and design files it names into
 //                                         DIR, the copy pointing at the copies
@@ -136,6 +141,15 @@ int main(int argc, char** argv) {
   get->add_option("key", key, "dotted key path, e.g. controller.name")->required();
   std::vector<std::string> get_set;
   fahv::flight::add_set_option(*get, get_set);
+  auto* steps = app.add_subcommand("steps", "print the flight's last step and look-ahead");
+  fahv::flight::FlightArgs steps_flight;
+  steps->add_option("file", steps_flight.config_file, "run configuration")
+      ->required()
+      ->check(CLI::ExistingFile);
+  steps->add_option("--horizon", steps_flight.horizon_s, "horizon, s")
+      ->check(fahv::app::finite_range(fahv::flight::kMinControlPeriod_s,
+                                      fahv::flight::kMaxHorizon_s, "s"));
+  fahv::flight::add_set_option(*steps, steps_flight.set);
   auto* schema = app.add_subcommand("schema", "print the configuration reference");
   bool markdown = false;
   schema->add_flag("--markdown", markdown, "as docs/configuration.md");
@@ -166,6 +180,9 @@ int main(int argc, char** argv) {
       fahv::config::take_prefixed(overrides, "vehicle");
       fahv::config::take_prefixed(overrides, "design");
       std::cout << get_scalar(file, key, overrides) << "\n";
+    } else if (*steps) {
+      const fahv::flight::RunConfig rc = fahv::flight::load_flight_config(steps_flight);
+      std::cout << rc.loop.num_steps() << " " << rc.loop.reference_lookahead_steps() << "\n";
     } else if (*schema) {
       std::cout << reference_text(markdown);
     } else if (*snap) {

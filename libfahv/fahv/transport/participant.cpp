@@ -329,6 +329,14 @@ std::string ParticipantCore::describe_peer(const rtps::GuidPrefix_t& prefix) con
   return "<unknown participant " + prefix_string(prefix) + ">";
 }
 
+std::optional<ParticipantCore::KnownParticipant> ParticipantCore::known_participant(
+    const rtps::GuidPrefix_t& prefix) const {
+  std::lock_guard lock(peers_mutex_);
+  const auto it = identities_.find(prefix);
+  if (it == identities_.end()) return std::nullopt;
+  return KnownParticipant{it->second, !secure_ || authenticated_.count(prefix) > 0};
+}
+
 void ParticipantCore::report_intruder(const std::string& message) {
   {
     std::lock_guard lock(peers_mutex_);

@@ -40,6 +40,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -128,6 +129,14 @@ class ParticipantCore {
   std::string peer_name(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
   // "name (host h, pid p)" of any participant discovered (of this flight or not).
   std::string describe_peer(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
+  // What a discovered participant (of this flight or not) said of itself, and
+  // whether it is trusted: authenticated when secure, always otherwise.
+  struct KnownParticipant {
+    PeerIdentity identity;
+    bool trusted = false;
+  };
+  std::optional<KnownParticipant> known_participant(
+      const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const;
 
   // A second publisher of a single-publisher topic (or a second reader on the
   // lockstep lane): printed once; the lockstep loop stops on it (PeerGuard).

@@ -15,7 +15,9 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
+#include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "builtin_interfaces/msg/TimePubSubTypes.h"
 #include "fahv/transport/messages.hpp"
@@ -87,6 +89,20 @@ std::int64_t to_ns(const rtps::Time_t& t) {
          static_cast<std::int64_t>(t.nanosec());
 }
 
+Guid to_guid(const rtps::GUID_t& g) {
+  Guid out{};
+  for (std::size_t i = 0; i < 12; ++i) out[i] = g.guidPrefix.value[i];
+  for (std::size_t i = 0; i < 4; ++i) out[12 + i] = g.entityId.value[i];
+  return out;
+}
+
+rtps::GUID_t from_guid(const Guid& g) {
+  rtps::GUID_t out;
+  for (std::size_t i = 0; i < 12; ++i) out.guidPrefix.value[i] = g[i];
+  for (std::size_t i = 0; i < 4; ++i) out.entityId.value[i] = g[12 + i];
+  return out;
+}
+
 std::string where(const detail::ParticipantCore& p, const RawReaderOptions& o) {
   return p.name() + " (DDS domain " + std::to_string(p.domain_id()) + ") topic " + o.dds_topic +
          " (type " + o.type_name + ")";
@@ -106,6 +122,7 @@ class RawReader::Listener final : public dds::DataReaderListener {
     while (reader->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       scratch_.source_timestamp_ns = to_ns(info.source_timestamp);
+      scratch_.writer = to_guid(info.sample_identity.writer_guid());
       scratch_.reception_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                   std::chrono::system_clock::now().time_since_epoch())
                                   .count();
@@ -118,6 +135,8 @@ class RawReader::Listener final : public dds::DataReaderListener {
     std::lock_guard lock(mutex_);
     current_ = static_cast<std::size_t>(status.current_count);
     total_ = static_cast<std::size_t>(status.total_count);
+    if (status.current_count_change > 0)
+      new_matches_.push_back(to_guid(rtps::iHandle2GUID(status.last_publication_handle)));
   }
   void on_requested_incompatible_qos(dds::DataReader*,
                                      const dds::RequestedIncompatibleQosStatus& status) override {
@@ -139,6 +158,10 @@ class RawReader::Listener final : public dds::DataReaderListener {
     std::lock_guard lock(mutex_);
     return total_;
   }
+  std::vector<Guid> take_new_matches() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(new_matches_, {});
+  }
 
  private:
   std::string what_;
@@ -147,6 +170,7 @@ class RawReader::Listener final : public dds::DataReaderListener {
   mutable std::mutex mutex_;
   std::size_t current_ = 0;
   std::size_t total_ = 0;
+  std::vector<Guid> new_matches_;
 };
 
 RawReader::RawReader(Participant& participant, RawReaderOptions options,
@@ -217,6 +241,9 @@ std::size_t RawReader::matched_count() const {
 std::size_t RawReader::total_matched() const {
   return listener_->total();
 }
+std::vector<Guid> RawReader::take_new_matches() {
+  return listener_->take_new_matches();
+}
 
 // ---- WriterDiscovery -----------------------------------------------------------
 
@@ -228,11 +255,20 @@ class WriterDiscovery::Listener final : public dds::DomainParticipantListener {
                                 rtps::ParticipantDiscoveryInfo&& info) override {
     if (previous_ != nullptr) previous_->on_participant_discovery(p, std::move(info));
   }
+  // DDS-Security's verdicts go on to the Participant too (who is trusted).
+  void onParticipantAuthentication(dds::DomainParticipant* p,
+                                   rtps::ParticipantAuthenticationInfo&& info) override {
+    if (previous_ != nullptr) previous_->onParticipantAuthentication(p, std::move(info));
+  }
+  // Called before the writer is matched with any local reader (PDP adds the
+  // writer's proxy, then EDP pairs it), so a match always finds it here.
   void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
     DiscoveredWriter w{info.info.topicName().to_string(), info.info.typeName().to_string(),
-                       info.info.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS};
+                       info.info.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS,
+                       info.info.m_qos.m_partition.getNames()};
     std::lock_guard lock(mutex_);
+    by_guid_.insert_or_assign(to_guid(info.info.guid()), w);
     writers_.emplace(w.dds_topic, std::move(w));  // the first one wins
   }
 
@@ -241,11 +277,17 @@ class WriterDiscovery::Listener final : public dds::DomainParticipantListener {
     if (auto it = writers_.find(topic); it != writers_.end()) return it->second;
     return std::nullopt;
   }
+  std::optional<DiscoveredWriter> find(const Guid& guid) const {
+    std::lock_guard lock(mutex_);
+    if (auto it = by_guid_.find(guid); it != by_guid_.end()) return it->second;
+    return std::nullopt;
+  }
 
  private:
   dds::DomainParticipantListener* previous_;
   mutable std::mutex mutex_;
   std::map<std::string, DiscoveredWriter> writers_;
+  std::map<Guid, DiscoveredWriter> by_guid_;
 };
 
 WriterDiscovery::WriterDiscovery(Participant& participant) : participant_(participant.core()) {
@@ -266,6 +308,29 @@ WriterDiscovery::~WriterDiscovery() {
 
 std::optional<DiscoveredWriter> WriterDiscovery::find(const std::string& dds_topic) const {
   return listener_->find(dds_topic);
+}
+
+WriterSource WriterDiscovery::source(const Guid& guid) const {
+  WriterSource out;
+  out.guid = guid;
+  out.writer = listener_->find(guid);
+  if (auto p = participant_->known_participant(from_guid(guid).guidPrefix)) {
+    out.participant = std::move(p->identity);
+    out.trusted = p->trusted;
+  }
+  return out;
+}
+
+std::string guid_text(const Guid& guid) {
+  std::ostringstream o;
+  o << from_guid(guid);
+  return o.str();
+}
+
+std::string guid_prefix_text(const Guid& guid) {
+  std::ostringstream o;
+  o << from_guid(guid).guidPrefix;
+  return o.str();
 }
 
 // ---- names ---------------------------------------------------------------------

@@ -12,6 +12,7 @@
 // WriterDiscovery reports the topic and type names (and reliability) of every
 // remote writer the participant discovers (DomainParticipantListener::
 // on_publisher_discovery), so a topic can be recorded without knowing its type.
+#include <array>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -33,10 +34,18 @@ class DomainParticipantListener;
 
 namespace fahv::transport {
 
+// A DDS GUID (12-byte participant prefix, 4-byte entity id), as bytes.
+using Guid = std::array<std::uint8_t, 16>;
+// "01.0f.xx....|0.0.1.3" (Fast DDS's text of a GUID)
+std::string guid_text(const Guid& guid);
+// "01.0f.xx...." (the participant's prefix, as PeerEvent::guid_prefix)
+std::string guid_prefix_text(const Guid& guid);
+
 struct RawSample {
   std::vector<std::byte> data;           // serialized CDR, encapsulation header included
   std::int64_t source_timestamp_ns = 0;  // writer's clock (DDS source timestamp)
   std::int64_t reception_ns = 0;         // local system clock when taken
+  Guid writer{};                         // the writer that sent it (SampleInfo)
 };
 
 struct RawReaderOptions {
@@ -63,6 +72,9 @@ class RawReader {
   // Currently matched remote writers, and how many were ever matched.
   std::size_t matched_count() const;
   std::size_t total_matched() const;
+  // The writers matched since the last call, in match order (each one once;
+  // a writer's match is reported before any of its samples).
+  std::vector<Guid> take_new_matches();
 
  private:
   class Listener;
@@ -77,6 +89,15 @@ struct DiscoveredWriter {
   std::string dds_topic;
   std::string type_name;
   bool reliable = true;
+  std::vector<std::string> partitions;  // its publisher's PARTITION QoS
+};
+
+// Who a remote writer is: what discovery said of it and of its participant.
+struct WriterSource {
+  Guid guid{};
+  std::optional<DiscoveredWriter> writer;   // nothing: its discovery was not seen
+  std::optional<PeerIdentity> participant;  // nothing: its participant is unknown
+  bool trusted = false;                     // authenticated (DDS-Security) or not secure
 };
 
 // While alive, wraps the participant's listener (participant discovery keeps
@@ -90,6 +111,8 @@ class WriterDiscovery {
 
   // The first discovered writer of `dds_topic`, if any.
   std::optional<DiscoveredWriter> find(const std::string& dds_topic) const;
+  // What is known of writer `guid` (discovered since this object exists).
+  WriterSource source(const Guid& guid) const;
 
  private:
   class Listener;

@@ -126,13 +126,25 @@ constexpr std::optional<TopicInfo> monitor_of(std::string_view per_step_dds_name
   }
   return std::nullopt;
 }
-/// Each batch feed and the per-step topic whose samples it carries.
+/// Each batch feed, the per-step topic whose samples it carries, and the node
+/// that may also write it: the publisher's lockstep peer, which re-sends what
+/// a lost publisher had not sent (node/rescue_feed.hpp); empty: nobody.
 struct BatchFeed {
   TopicInfo batch;
   TopicInfo per_step;
+  std::string_view rescuer;
 };
 inline constexpr std::array<BatchFeed, 3> batch_feeds{
-    {{plant_state_batch, plant_state}, {reference_batch, reference}, {control_batch, control}}};
+    {{plant_state_batch, plant_state, node::controller},
+     {reference_batch, reference, {}},
+     {control_batch, control, node::plant}}};
+/// The rescuer of a batch feed (BatchFeed::rescuer), empty for any other topic.
+constexpr std::string_view rescuer_of(std::string_view batch_dds_name) {
+  for (const BatchFeed& f : batch_feeds) {
+    if (f.batch.dds_name == batch_dds_name) return f.rescuer;
+  }
+  return {};
+}
 /// The batch feed of a per-step topic, if it has one.
 constexpr std::optional<TopicInfo> batch_feed_of(const TopicInfo& per_step) {
   for (const BatchFeed& f : batch_feeds) {

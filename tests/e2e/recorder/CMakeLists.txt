@@ -30,3 +30,14 @@ fahv_add_gtest(test_ros_user_data_e2e
   DEPS fahv::transport fahv::recording fahv_test_support ${FAHV_YAML_TARGET} LABEL e2e TIMEOUT 180)
 add_dependencies(test_ros_user_data_e2e recorder_node plant_node reference_node controller_node
   synthesis_tool)
+
+# Forged batch samples during a fly.sh flight (a participant claiming the
+# flight, another flight's id, a wildcard partition): the recording equals a
+# solo flight's and the forgers are reported with their counts (DDS domains
+# 240-243).
+fahv_add_gtest(test_forged_sources_e2e
+  SOURCES forged_sources_e2e_test.cpp
+  DEPS fahv::recording fahv_test_support LABEL e2e TIMEOUT 400 SERIAL)
+target_include_directories(test_forged_sources_e2e PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+add_dependencies(test_forged_sources_e2e recorder_node plant_node reference_node controller_node
+  synthesis_tool fahv_bag fahv_config_tool fahv_stray_participant)

@@ -4,8 +4,10 @@
 // (no security at all, a stranger's own CA, a second DDS vendor) receive
 // nothing and command nothing; a node with a valid certificate but without
 // permission to publish control cannot; missing or invalid files stop a node
-// at once with exit code 2 naming the file. DDS domains 190-195.
+// at once with exit code 2 naming the file; the permissions name the flight's
+// partitions only. DDS domains 190-195, 244-245.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <cstdio>
 #include <regex>
@@ -32,8 +34,8 @@ const fs::path& security_dir() {
   static const fs::path dir = [] {
     const fs::path d = fresh_dir("security_files") / "sec";
     const std::string log = (d.parent_path() / "make_security.log").string();
-    if (shell(kMakeSecurity + " " + d.string() + " --observer intruder_node > " + log + " 2>&1") !=
-        0)
+    if (shell(kMakeSecurity + " " + d.string() + " --flight-id sec --observer intruder_node > " +
+              log + " 2>&1") != 0)
       throw std::runtime_error("make_security.sh failed: " + read_file(log));
     return d;
   }();
@@ -44,7 +46,7 @@ const fs::path& security_dir() {
 const fs::path& stranger_dir() {
   static const fs::path dir = [] {
     const fs::path d = fresh_dir("security_stranger") / "sec";
-    if (shell(kMakeSecurity + " " + d.string() + " > /dev/null 2>&1") != 0)
+    if (shell(kMakeSecurity + " " + d.string() + " --flight-id sec > /dev/null 2>&1") != 0)
       throw std::runtime_error("make_security.sh failed for the stranger");
     return d;
   }();
@@ -296,6 +298,75 @@ TEST(Security, ValidCertificateWithoutPermissionCannotPublishControl) {
   EXPECT_EQ(g.exit_code(reader), 0) << g.log(reader);
   EXPECT_GT(stray_counts(g.log(reader)).received, 100) << g.log(reader);
   EXPECT_TRUE(read_file(dir / "trace.csv") == plain_trace("6", 192));
+}
+
+// The permissions name the flight's partitions ("", "fahv.sec",
+// "fahv_lockstep.sec"), not "*": a node's own identity cannot make a writer in
+// another flight's partition or in a wildcard one (Fast DDS refuses to create
+// it), and can in its flight's. No flight needed: DDS domain 244.
+TEST(Security, ANodeIdentityCannotWriteIntoAnotherFlightOrAWildcardPartition) {
+  const auto dir = fresh_dir("security_partitions");
+  ProcessGroup g(dir);
+  const std::string sec = security_dir().string();
+  auto forger = [&](const std::string& flight, std::vector<std::string> more) {
+    std::vector<std::string> argv = {bin("bin/fahv_stray_participant"),
+                                     "--domain",
+                                     "244",
+                                     "--name",
+                                     "controller_node",
+                                     "--flight-id",
+                                     flight,
+                                     "--duration",
+                                     "0.5",
+                                     "--security",
+                                     sec};
+    argv.insert(argv.end(), more.begin(), more.end());
+    return argv;
+  };
+  const auto wildcard =
+      g.start("wildcard", forger("sec", {"--role", "batch-writer", "--partition", "fahv.*"}));
+  const auto other_batch = g.start("other_batch", forger("other", {"--role", "batch-writer"}));
+  const auto other_control = g.start(
+      "other_control", forger("other", {"--role", "control-writer", "--lane", "observable"}));
+  const auto own = g.start("own", forger("sec", {"--role", "batch-writer"}));
+  ASSERT_TRUE(g.wait_all(60s));
+  for (const auto& [i, topic] : {std::pair{wildcard, "rt/fahv/_batch/plant/state"},
+                                 std::pair{other_batch, "rt/fahv/_batch/plant/state"},
+                                 std::pair{other_control, "rt/fahv/control"}}) {
+    EXPECT_EQ(g.exit_code(i), 3) << g[i].name() << ":\n" << g.log(i);
+    EXPECT_NE(g.log(i).find("refused: "), std::string::npos) << g.log(i);
+    EXPECT_NE(g.log(i).find(std::string("a writer on ") + topic), std::string::npos) << g.log(i);
+  }
+  EXPECT_EQ(g.exit_code(own), 0) << "its own flight's partitions are allowed:\n" << g.log(own);
+}
+
+// Under DDS-Security the controller_node identity may write the plant's batch
+// feed (it re-sends a lost plant's last states, node/rescue_feed.hpp); a
+// second participant with that identity forging states there (step 10^9) is
+// a second rescuer: the recorder refuses and counts its samples and records
+// the flight whole. DDS domain 245.
+TEST(Security, ASecondRescuerWithAValidIdentityIsRefusedByTheRecorder) {
+  const auto dir = fresh_dir("security_rescuer");
+  ProcessGroup g(dir);
+  const Flight f = start_flight(g, dir, 245, "6", true, true);
+  wait_flying(f);
+  const auto forger =
+      g.start("forger", {bin("bin/fahv_stray_participant"), "--domain", "245", "--role",
+                         "batch-writer", "--name", "controller_node", "--flight-id", "sec",
+                         "--duration", "600", "--security", security_dir().string()});
+  for (const std::size_t i : {f.plant, f.reference, f.controller, f.recorder})
+    ASSERT_TRUE(g[i].wait_for(120s).has_value()) << g[i].name() << " did not end";
+  g.kill(forger, SIGTERM);
+  ASSERT_TRUE(g[forger].wait_for(10s).has_value());
+  expect_finished(g, f, true);
+  EXPECT_GT(stray_counts(g.log(forger)).published, 0) << g.log(forger);
+  EXPECT_EQ(plant_state_count(dir / "recording.mcap"), 6001u);
+  const std::string rec = g.log(f.recorder);
+  EXPECT_NE(rec.find("intruder: a second rescuer of /fahv/_batch/plant/state in flight sec"),
+            std::string::npos)
+      << rec;
+  EXPECT_NE(rec.find("pid " + std::to_string(g[forger].pid()) + ")"), std::string::npos) << rec;
+  EXPECT_NE(rec.find("; refused "), std::string::npos) << rec;
 }
 
 // A copy of the flight's folder with one change, for the file checks.
