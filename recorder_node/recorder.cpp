@@ -169,12 +169,15 @@ int Recorder::run() {
     std::this_thread::sleep_for(kDrainPeriod);
     queue_.take_all(batch);
     const auto now = Clock::now();
-    if (!batch.empty()) {
+    admit_new_writers();  // after the take: every sample's writer has matched
+    // Only what is recorded (or held) is data: a forger that keeps sending
+    // refused samples does not keep the recording open.
+    bool taken = false;
+    for (Item& item : batch) taken = write(item) || taken;
+    if (taken) {
       last_data = now;
       any_data = true;
     }
-    admit_new_writers();  // after the take: every sample's writer has matched
-    for (Item& item : batch) write(item);
     batch.clear();
     release_held(false);
     print_source_notes();
@@ -339,42 +342,45 @@ void Recorder::resolve_pending() {
   }
 }
 
-void Recorder::write(Item& item) {
+bool Recorder::write(Item& item) {
   Stream& s = streams_[item.stream];
   if (!s.feed) {  // another program's topic (--topic): recorded as it comes
     write_one(s, item.sample.data, item.sample.reception_ns);
-    return;
+    return true;
   }
   const std::size_t source = admit(s, item.sample.writer);
-  if (s.batch_type.empty()) {
-    check_one(s, source, std::move(item.sample.data), item.sample.reception_ns);
-    return;
-  }
+  if (s.batch_type.empty())
+    return check_one(s, source, std::move(item.sample.data), item.sample.reception_ns);
   std::vector<std::vector<std::byte>> samples;
   try {
     samples = tr::split_batch(s.batch_type, item.sample.data);
   } catch (const std::exception& e) {
     sources_.refuse_message(source, e.what());
-    return;
+    return false;
   }
-  for (auto& one : samples) check_one(s, source, std::move(one), item.sample.reception_ns);
+  bool taken = false;
+  for (auto& one : samples)
+    taken = check_one(s, source, std::move(one), item.sample.reception_ns) || taken;
+  return taken;
 }
 
-void Recorder::check_one(Stream& s, std::size_t source, std::vector<std::byte>&& d,
+bool Recorder::check_one(Stream& s, std::size_t source, std::vector<std::byte>&& d,
                          std::int64_t reception_ns) {
   std::optional<std::uint64_t> step;
   if (s.step_offset) step = uint64_at(d, *s.step_offset);
   switch (sources_.check(source, step)) {
     case rec::Verdict::record:
       write_one(s, d, reception_ns);
-      break;
+      return true;
     case rec::Verdict::held:
       s.held.push_back({source, std::move(d), reception_ns});
-      break;
+      return true;
     case rec::Verdict::repeated:
+      return true;  // a survivor's rescue: the run is still ending
     case rec::Verdict::refused:
-      break;
+      return false;
   }
+  return false;
 }
 
 std::size_t Recorder::admit(Stream& s, const tr::Guid& writer) {

@@ -99,8 +99,9 @@ class Recorder {
                   bool fahvsim, const std::string& ros_type,
                   std::optional<transport::TopicInfo> batch = std::nullopt);
   void resolve_pending();
-  void write(Item& item);
-  void check_one(Stream& s, std::size_t source, std::vector<std::byte>&& d,
+  /// Writes (or holds) what `item` brings; false if all of it was refused.
+  bool write(Item& item);
+  bool check_one(Stream& s, std::size_t source, std::vector<std::byte>&& d,
                  std::int64_t reception_ns);
   void write_one(Stream& s, const std::vector<std::byte>& d, std::int64_t reception_ns);
   void admit_new_writers();

@@ -34,7 +34,7 @@ add_dependencies(test_ros_user_data_e2e recorder_node plant_node reference_node 
 # Forged batch samples during a fly.sh flight (a participant claiming the
 # flight, another flight's id, a wildcard partition): the recording equals a
 # solo flight's and the forgers are reported with their counts (DDS domains
-# 240-243).
+# 160-163).
 fahv_add_gtest(test_forged_sources_e2e
   SOURCES forged_sources_e2e_test.cpp
   DEPS fahv::recording fahv_test_support LABEL e2e TIMEOUT 400 SERIAL)

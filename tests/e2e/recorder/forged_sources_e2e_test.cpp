@@ -12,7 +12,7 @@
 // the recording holds every step of every feed exactly as a solo flight of the
 // same case records it (the same CDR bytes, step by step), and the forger is
 // reported once on the recorder's stderr and, with its count, in the
-// recording's fahvsim_sources record. DDS domains 240 (solo) and 241-243.
+// recording's fahvsim_sources record. DDS domains 160 (solo) and 161-163.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -69,13 +69,13 @@ void wait_plant_progress(const fs::path& run) {
     std::this_thread::sleep_for(20ms);
 }
 
-// The solo flight's recording (once per test binary), DDS domain 240.
+// The solo flight's recording (once per test binary), DDS domain 160.
 const Recording& solo_recording() {
   static const Recording rec = [] {
     const auto dir = fresh_dir("forged_solo");
     ProcessGroup g(dir);
     const auto fly =
-        g.start("fly", fly_sh("case1", kHorizon, 240, dir / "run", {"--flight-id", kFlight}));
+        g.start("fly", fly_sh("case1", kHorizon, 160, dir / "run", {"--flight-id", kFlight}));
     if (!g.wait_all(180s) || g.exit_code(fly) != 0) {
       ADD_FAILURE() << "the solo flight failed:\n" << g.log(fly);
       return Recording{};
@@ -186,15 +186,15 @@ INSTANTIATE_TEST_SUITE_P(
     Forgers, ForgedBatchSamples,
     ::testing::Values(
         ForgeCase{"claims_the_flight",
-                  241,
+                  161,
                   {"--name", "plant_node", "--flight-id", kFlight},
                   "intruder: a second publisher of /fahv/_batch/plant/state in flight forged"},
         ForgeCase{"other_flight_id",
-                  242,
+                  162,
                   {"--name", "plant_node", "--flight-id", "other", "--partition", "fahv.forged"},
                   "announces flight 'other', not this flight's 'forged'"},
         ForgeCase{"wildcard_partition",
-                  243,
+                  163,
                   {"--name", "plant_node", "--flight-id", kFlight, "--partition", "fahv.*"},
                   "its partition 'fahv.*' is not this flight's"}),
     [](const auto& info) { return std::string(info.param.name); });

@@ -1,5 +1,5 @@
 # DDS-Security with the real node programs and files from
-# scripts/make_security.sh (DDS domains 190-195, 244-245).
+# scripts/make_security.sh (DDS domains 164-165, 190-195).
 fahv_add_gtest(test_e2e_security SOURCES security_e2e_test.cpp
   DEPS fahv::flight fahv_test_support LABEL e2e TIMEOUT 300 SERIAL)
 target_include_directories(test_e2e_security PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)

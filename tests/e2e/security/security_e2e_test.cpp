@@ -5,7 +5,7 @@
 // nothing and command nothing; a node with a valid certificate but without
 // permission to publish control cannot; missing or invalid files stop a node
 // at once with exit code 2 naming the file; the permissions name the flight's
-// partitions only. DDS domains 190-195, 244-245.
+// partitions only. DDS domains 164-165, 190-195.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -303,7 +303,7 @@ TEST(Security, ValidCertificateWithoutPermissionCannotPublishControl) {
 // The permissions name the flight's partitions ("", "fahv.sec",
 // "fahv_lockstep.sec"), not "*": a node's own identity cannot make a writer in
 // another flight's partition or in a wildcard one (Fast DDS refuses to create
-// it), and can in its flight's. No flight needed: DDS domain 244.
+// it), and can in its flight's. No flight needed: DDS domain 164.
 TEST(Security, ANodeIdentityCannotWriteIntoAnotherFlightOrAWildcardPartition) {
   const auto dir = fresh_dir("security_partitions");
   ProcessGroup g(dir);
@@ -311,7 +311,7 @@ TEST(Security, ANodeIdentityCannotWriteIntoAnotherFlightOrAWildcardPartition) {
   auto forger = [&](const std::string& flight, std::vector<std::string> more) {
     std::vector<std::string> argv = {bin("bin/fahv_stray_participant"),
                                      "--domain",
-                                     "244",
+                                     "164",
                                      "--name",
                                      "controller_node",
                                      "--flight-id",
@@ -344,14 +344,14 @@ TEST(Security, ANodeIdentityCannotWriteIntoAnotherFlightOrAWildcardPartition) {
 // feed (it re-sends a lost plant's last states, node/rescue_feed.hpp); a
 // second participant with that identity forging states there (step 10^9) is
 // a second rescuer: the recorder refuses and counts its samples and records
-// the flight whole. DDS domain 245.
+// the flight whole. DDS domain 165.
 TEST(Security, ASecondRescuerWithAValidIdentityIsRefusedByTheRecorder) {
   const auto dir = fresh_dir("security_rescuer");
   ProcessGroup g(dir);
-  const Flight f = start_flight(g, dir, 245, "6", true, true);
+  const Flight f = start_flight(g, dir, 165, "6", true, true);
   wait_flying(f);
   const auto forger =
-      g.start("forger", {bin("bin/fahv_stray_participant"), "--domain", "245", "--role",
+      g.start("forger", {bin("bin/fahv_stray_participant"), "--domain", "165", "--role",
                          "batch-writer", "--name", "controller_node", "--flight-id", "sec",
                          "--duration", "600", "--security", security_dir().string()});
   for (const std::size_t i : {f.plant, f.reference, f.controller, f.recorder})
