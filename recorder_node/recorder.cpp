@@ -384,7 +384,9 @@ bool Recorder::check_one(Stream& s, std::size_t source, std::vector<std::byte>&&
 }
 
 std::size_t Recorder::admit(Stream& s, const tr::Guid& writer) {
-  if (auto known = sources_.find(*s.feed, tr::guid_text(writer))) return *known;
+  if (auto known = sources_.find(*s.feed, tr::guid_text(writer));
+      known && !sources_.sources()[*known].provisional)
+    return *known;
   return sources_.admit(*s.feed, facts_of(discovery_.source(writer)));
 }
 

@@ -99,23 +99,31 @@ std::string SourceCheck::admission_refusal(const Feed& f, const WriterFacts& w, 
 }
 
 std::size_t SourceCheck::admit(std::size_t feed, const WriterFacts& facts) {
-  if (auto known = find(feed, facts.guid)) return *known;
   Feed& f = feeds_.at(feed);
-  SourceReport s;
-  s.feed = feed;
-  s.topic = f.spec.topic;
+  std::optional<std::size_t> index = find(feed, facts.guid);
+  if (index && (!sources_[*index].provisional || !facts.discovered || !facts.trusted))
+    return *index;
+  if (!index) {
+    SourceReport s;
+    s.feed = feed;
+    s.topic = f.spec.topic;
+    sources_.push_back(std::move(s));
+    index = sources_.size() - 1;
+  }
+  SourceReport& s = sources_[*index];
   s.writer = facts;
   const std::string why = admission_refusal(f, facts, s.role);
-  sources_.push_back(std::move(s));
-  const std::size_t index = sources_.size() - 1;
-  if (sources_[index].role == Role::publisher) f.publisher = index;
-  if (sources_[index].role == Role::rescuer) f.rescuer = index;
-  if (!why.empty()) {
-    sources_[index].reason = why;
+  // Who a participant is may come a moment after its writer matched (its
+  // authentication under DDS-Security): not known yet is not a verdict.
+  s.provisional = !facts.discovered || !facts.trusted;
+  if (s.role == Role::publisher) f.publisher = *index;
+  if (s.role == Role::rescuer) f.rescuer = *index;
+  if (!why.empty() && !s.provisional && s.reason.empty()) {
+    s.reason = why;
     notes_.push_back("refusing every sample on " + f.spec.topic + " from " + facts.describe() +
                      ": " + why + "; they are counted in the recording's fahvsim_sources record");
   }
-  return index;
+  return *index;
 }
 
 std::optional<std::string> SourceCheck::step_refusal(const SourceReport& s,
@@ -150,7 +158,12 @@ Verdict SourceCheck::check(std::size_t source, std::optional<std::uint64_t> step
   SourceReport& s = sources_.at(source);
   Feed& f = feeds_.at(s.feed);
   if (s.role == Role::refused) {
-    ++s.refused;
+    if (s.provisional) {  // still unknown when its sample came: that is the verdict
+      Role role = Role::refused;
+      refuse(s, admission_refusal(f, s.writer, role));
+    } else {
+      ++s.refused;
+    }
     return Verdict::refused;
   }
   if (s.role == Role::rescuer && !f.publisher_lost) {

@@ -83,6 +83,9 @@ struct SourceReport {
   std::string reason;  ///< why the first sample (or the writer) was refused; empty: never
   std::uint64_t recorded = 0, repeated = 0, refused = 0, held = 0;
   std::optional<std::uint64_t> last_sent;  ///< the last step it sent that passed
+  /// Refused only because its participant was not discovered or had not
+  /// authenticated yet when it matched: admit() looks again.
+  bool provisional = false;
   /// "topic=...; writer=...; participant=...; host=...; pid=...; role=...; recorded=N; ..."
   std::string summary_line() const;
 };
@@ -96,7 +99,8 @@ class SourceCheck {
   const FeedSpec& feed(std::size_t feed) const { return feeds_.at(feed).spec; }
 
   /// A writer matched on `feed` (call in match order). Returns its source
-  /// index; a writer already seen returns the same one.
+  /// index; a writer already seen returns the same one, decided again if it
+  /// was provisional (SourceReport::provisional) and `facts` now know more.
   std::size_t admit(std::size_t feed, const WriterFacts& facts);
   /// The source of writer `guid` on `feed`, if it was admitted (or refused).
   std::optional<std::size_t> find(std::size_t feed, const std::string& guid) const;

@@ -96,10 +96,10 @@ TEST(SourceCheck, WritersOfAnotherFlightAnotherNodeOrAWildcardPartitionAreRefuse
   for (const Case& c : cases) {
     const auto s = f.check.admit(f.state, c.w);
     EXPECT_EQ(f.check.sources()[s].role, Role::refused) << c.w.guid;
-    EXPECT_NE(f.check.sources()[s].reason.find(c.why), std::string::npos)
-        << c.w.guid << ": " << f.check.sources()[s].reason;
     EXPECT_EQ(f.check.check(s, 0), Verdict::refused);
     EXPECT_EQ(f.check.check(s, 1), Verdict::refused);
+    EXPECT_NE(f.check.sources()[s].reason.find(c.why), std::string::npos)
+        << c.w.guid << ": " << f.check.sources()[s].reason;
     EXPECT_EQ(f.check.sources()[s].refused, 2u);
   }
   EXPECT_EQ(f.check.take_notes().size(), cases.size()) << "one note per source";
@@ -107,6 +107,23 @@ TEST(SourceCheck, WritersOfAnotherFlightAnotherNodeOrAWildcardPartitionAreRefuse
   const auto p = f.check.admit(f.state, writer("w1", "plant_node"));
   EXPECT_EQ(f.check.sources()[p].role, Role::publisher);
   EXPECT_EQ(f.check.refused_total(), 2 * cases.size());
+}
+
+// Under DDS-Security a participant's authentication may be reported just
+// after its writer matched: the writer is decided again once it is known.
+TEST(SourceCheck, AWriterOfAParticipantNotYetAuthenticatedIsDecidedAgainLater) {
+  Fixture f;
+  WriterFacts w = writer("w1", "plant_node");
+  w.trusted = false;
+  const auto s = f.check.admit(f.state, w);
+  EXPECT_TRUE(f.check.sources()[s].provisional);
+  EXPECT_TRUE(f.check.take_notes().empty()) << "no verdict yet";
+  w.trusted = true;
+  EXPECT_EQ(f.check.admit(f.state, w), s);
+  EXPECT_EQ(f.check.sources()[s].role, Role::publisher);
+  EXPECT_FALSE(f.check.sources()[s].provisional);
+  EXPECT_EQ(f.check.check(s, 0), Verdict::record);
+  EXPECT_TRUE(f.check.take_notes().empty());
 }
 
 TEST(SourceCheck, ASecondWriterOfTheSameRoleIsAnIntruderReportedOnce) {
