@@ -30,7 +30,7 @@ node_pid() {  # node_pid RUN_DIR NAME: pid of the flight's node NAME (a /proc sc
   local p cmd
   for p in /proc/[0-9]*; do
     cmd="$( { tr '\0' ' ' < "$p/cmdline"; } 2>/dev/null)" || continue
-    [[ "$cmd" == *"$1/"* && "$cmd" == *"/$2/$2 "* ]] && { echo "${p#/proc/}"; return; }
+    [[ "$cmd" == *"$1/"* && "$cmd" == *"/bin/$2 "* ]] && { echo "${p#/proc/}"; return; }
   done
 }
 last_step() {  # last_step TEXT WHAT: N of "WHAT steps 0..N" in TEXT, -1 for "no steps"

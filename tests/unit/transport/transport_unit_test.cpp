@@ -200,7 +200,7 @@ TEST(TransportQos, LockstepIsReliableVolatileKeepAllBounded) {
   EXPECT_EQ(w.reliability().max_blocking_time.seconds, kLockstepMaxBlocking.count());
 }
 
-TEST(TransportQos, ReferenceIsLockstepButAsynchronous) {
+TEST(TransportQos, ReferenceIsReliableAsynchronousAndNeverHoldsTheWriter) {
   EXPECT_EQ(topic::reference.qos, QosProfile::lookahead);
   EXPECT_EQ(topic::plant_state.qos, QosProfile::lockstep);
   EXPECT_EQ(topic::control.qos, QosProfile::lockstep);
@@ -208,10 +208,19 @@ TEST(TransportQos, ReferenceIsLockstepButAsynchronous) {
   const auto lockstep = writer_qos(QosProfile::lockstep);
   EXPECT_EQ(w.publish_mode().kind, fdds::ASYNCHRONOUS_PUBLISH_MODE);
   EXPECT_EQ(w.reliability().kind, lockstep.reliability().kind);
-  EXPECT_EQ(w.history().kind, lockstep.history().kind);
   EXPECT_EQ(w.resource_limits().max_samples, lockstep.resource_limits().max_samples);
-  EXPECT_EQ(offered_qos_profiles_yaml(QosProfile::lookahead),
-            offered_qos_profiles_yaml(QosProfile::lockstep));
+  // Observable-lane writers keep their last max_samples: a reader that does
+  // not keep up loses its oldest samples instead of holding write().
+  EXPECT_EQ(lockstep.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(w.history().depth, lockstep.resource_limits().max_samples);
+  EXPECT_EQ(reader_qos(QosProfile::lookahead).history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_NE(
+      offered_qos_profiles_yaml(QosProfile::lookahead).find("history: keep_last\n  depth: 8192"),
+      std::string::npos);
+  const auto batch = writer_qos(QosProfile::batch);
+  EXPECT_EQ(batch.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(batch.history().depth, kBatchMaxSamples);
   EXPECT_NE(describe_qos(QosProfile::lookahead).find("publish mode: asynchronous"),
             std::string::npos);
 }
