@@ -13,6 +13,7 @@
 #include <cstring>
 #include <string>
 
+#include "csv_rows.hpp"
 #include "lockstep_run.hpp"
 
 namespace fahv::e2e {
@@ -51,14 +52,7 @@ TEST(FullDisk, TraceOnAFullDiskFailsTheFlightAndFailedNamesTheCause) {
   EXPECT_NE(read_file(run / "gains.yaml").find("\ncontent_sha256: \""), std::string::npos);
   const std::string trace = read_file(run / "trace.csv");
   ASSERT_NE(trace.find('\n'), std::string::npos);
-  std::istringstream lines(trace.substr(0, trace.rfind('\n') + 1));
-  std::string line;
-  std::getline(lines, line);
-  const auto columns = std::count(line.begin(), line.end(), ',');
-  int rows = 0;
-  for (; std::getline(lines, line); ++rows)
-    ASSERT_EQ(std::count(line.begin(), line.end(), ','), columns) << "row " << rows;
-  EXPECT_GT(rows, 10);
+  EXPECT_GT(fahv::testing::whole_csv_rows(trace), 10);
 }
 
 }  // namespace

@@ -16,6 +16,8 @@
 #include <sstream>
 #include <string>
 
+#include "csv_rows.hpp"
+
 namespace fahv::flight {
 namespace {
 
@@ -111,14 +113,7 @@ TEST_F(FullTmpfs, TheTraceFailsWithNoSpaceAndNothingElseIsDamaged) {
   EXPECT_EQ(read_text(other), other_text);
   const std::string trace = read_text(file);
   ASSERT_FALSE(trace.empty());
-  std::istringstream lines(trace.substr(0, trace.rfind('\n') + 1));
-  std::string line;
-  std::getline(lines, line);
-  const auto columns = std::count(line.begin(), line.end(), ',');
-  int rows = 0;
-  for (; std::getline(lines, line); ++rows)
-    ASSERT_EQ(std::count(line.begin(), line.end(), ','), columns) << "row " << rows;
-  EXPECT_GT(rows, 10);
+  EXPECT_GT(fahv::testing::whole_csv_rows(trace), 10);
 }
 
 }  // namespace
