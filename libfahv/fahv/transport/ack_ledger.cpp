@@ -35,6 +35,14 @@ void AckLedger::on_match(std::array<std::uint8_t, 4> writer_entity, const Reader
   w->second.losses.on_match(reader, w->second.written->load(std::memory_order_acquire));
 }
 
+void AckLedger::on_unmatch(std::array<std::uint8_t, 4> writer_entity, const ReaderGuid& reader) {
+  const std::lock_guard lock(mutex_);
+  const auto w = writers_.find(writer_entity);
+  if (w == writers_.end()) return;
+  w->second.losses.on_unmatch(reader, w->second.written->load(std::memory_order_acquire),
+                              w->second.depth);
+}
+
 std::vector<ReaderLoss> AckLedger::losses(std::array<std::uint8_t, 4> writer_entity,
                                           const std::vector<ReaderGuid>& matched,
                                           bool at_end) const {

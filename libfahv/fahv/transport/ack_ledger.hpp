@@ -28,6 +28,7 @@ class AckLedger {
   void record(const AckNack& ack);
   /// From the writer's listener: a reader matched.
   void on_match(std::array<std::uint8_t, 4> writer_entity, const ReaderGuid& reader);
+  void on_unmatch(std::array<std::uint8_t, 4> writer_entity, const ReaderGuid& reader);
   /// The losses of the writer's readers (ReaderLosses::losses).
   std::vector<ReaderLoss> losses(std::array<std::uint8_t, 4> writer_entity,
                                  const std::vector<ReaderGuid>& matched, bool at_end) const;

@@ -128,6 +128,8 @@ class WriterCore::Listener : public dds::DataWriterListener {
     endpoint_.on_match(reader, status.current_count_change);
     if (status.current_count_change > 0)
       participant_.acks().on_match(entity_of(writer->guid()), reader_guid_of(reader));
+    else if (status.current_count_change < 0)
+      participant_.acks().on_unmatch(entity_of(writer->guid()), reader_guid_of(reader));
   }
   void on_offered_incompatible_qos(dds::DataWriter*,
                                    const dds::OfferedIncompatibleQosStatus& status) override {

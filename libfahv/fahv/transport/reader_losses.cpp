@@ -12,6 +12,16 @@ void ReaderLosses::on_match(const ReaderGuid& reader, std::int64_t written) {
   it->second.base = written + 1;
 }
 
+void ReaderLosses::on_unmatch(const ReaderGuid& reader, std::int64_t written, std::int64_t depth) {
+  const auto it = entries_.find(reader);
+  if (it == entries_.end() || it->second.gone_at >= 0) return;
+  Entry& e = it->second;
+  const std::int64_t acked_to = std::max(e.base - 1, e.first_written);
+  if (written - depth > acked_to) e.missed += written - depth - acked_to;
+  e.base = std::max(e.base, written - depth + 1);
+  e.gone_at = written;
+}
+
 void ReaderLosses::on_ack(const ReaderGuid& reader, std::int64_t base, std::int64_t written,
                           std::int64_t depth) {
   auto [it, fresh] = entries_.try_emplace(reader);
@@ -23,7 +33,7 @@ void ReaderLosses::on_ack(const ReaderGuid& reader, std::int64_t base, std::int6
     e.base = base;
     return;
   }
-  if (base <= e.base) return;  // nothing new (or an older ACKNACK arriving late)
+  if (e.gone_at >= 0 || base <= e.base) return;  // gone, nothing new, or a late ACKNACK
   // Newly acknowledged: [e.base, base). Those that had left the history
   // (sequence number <= written - depth) were never received.
   const std::int64_t removed = written - depth;
@@ -44,8 +54,8 @@ std::vector<ReaderLoss> ReaderLosses::losses(std::int64_t written, std::int64_t 
     ReaderLoss l;
     l.reader = guid;
     l.first = e.first_written + 1;
-    l.owed = written - e.first_written;
-    l.matched = now.contains(guid);
+    l.owed = (e.gone_at >= 0 ? e.gone_at : written) - e.first_written;
+    l.matched = e.gone_at < 0 && now.contains(guid);
     l.missed = e.missed;
     if (l.matched) {
       const std::int64_t acked_to = std::max(e.base - 1, e.first_written);

@@ -36,6 +36,9 @@ class ReaderLosses {
  public:
   /// `reader` matched when `written` samples were written: owed what follows.
   void on_match(const ReaderGuid& reader, std::int64_t written);
+  /// `reader` unmatched (it left, or its participant's lease expired): what
+  /// had left the history unacknowledged by then is missed; nothing after.
+  void on_unmatch(const ReaderGuid& reader, std::int64_t written, std::int64_t depth);
   /// An ACKNACK of `reader`: every sequence number below `base` acknowledged,
   /// when `written` samples were written by a writer with history `depth`.
   void on_ack(const ReaderGuid& reader, std::int64_t base, std::int64_t written,
@@ -54,6 +57,7 @@ class ReaderLosses {
     std::int64_t first_written = 0;  // samples written at its first ACKNACK
     std::int64_t base = 0;           // every sequence number below it acknowledged
     std::int64_t missed = 0;         // acknowledged only after they left the history
+    std::int64_t gone_at = -1;       // samples written when it unmatched (-1: matched)
   };
   std::map<ReaderGuid, Entry> entries_;
 };

@@ -191,6 +191,20 @@ TEST(ReaderLosses, AReaderStoppedBeforeItsFirstAcknowledgmentIsCountedFromItsMat
   EXPECT_EQ(l.losses(1000, depth, {guid(1)}, true)[0].owed, 800);
 }
 
+TEST(ReaderLosses, AStoppedReaderDroppedForItsLeaseKeepsWhatItMissedUntilThen) {
+  ReaderLosses l;
+  const std::int64_t depth = 100;
+  l.on_match(guid(1), 0);
+  for (std::int64_t w = 10; w <= 300; w += 10) l.on_ack(guid(1), w + 1, w, depth);
+  // Stopped at 300; its lease expires at 1000 (unmatched), the flight ends at 2000.
+  l.on_unmatch(guid(1), 1000, depth);
+  l.on_ack(guid(1), 1500, 1500, depth);  // nothing counts after it is gone
+  const auto losses = l.losses(2000, depth, {}, true);
+  EXPECT_FALSE(losses[0].matched);
+  EXPECT_EQ(losses[0].missed, 600);  // 301..900 had left the history by 1000
+  EXPECT_EQ(losses[0].owed, 1000);
+}
+
 TEST(ReaderLosses, AReaderIsOwedOnlyWhatIsWrittenAfterItsFirstAcknowledgment) {
   ReaderLosses l;
   const std::int64_t depth = 100;
