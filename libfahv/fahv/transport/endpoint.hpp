@@ -88,7 +88,6 @@ class WriterCore final : public EndpointCore {
   void track_reader_losses();
   // `at_end`: after the last flush, unacknowledged samples count as missed.
   std::vector<ReaderLoss> reader_losses(bool at_end) const;
-  std::int64_t written() const { return written_.load(std::memory_order_relaxed); }
 
  private:
   class Listener;
@@ -170,7 +169,6 @@ class Writer final : public Endpoint {
   // Which reader missed what (observable lane, reader_losses.hpp).
   void track_reader_losses() { core_->track_reader_losses(); }
   std::vector<ReaderLoss> reader_losses(bool at_end) const { return core_->reader_losses(at_end); }
-  std::int64_t written() const { return core_->written(); }
 
  private:
   const detail::EndpointCore& core() const override { return *core_; }

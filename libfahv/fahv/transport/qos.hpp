@@ -23,10 +23,14 @@
 // observable copies of state and control)
 //   as lockstep, but asynchronous publish mode: a node publishes a burst of
 //   samples at once, and Fast DDS's sender thread packs it into few datagrams
-//   (one reader wake-up per burst).
+//   (one reader wake-up per burst); and the writer keeps only its last
+//   kLockstepMaxSamples (KEEP_LAST), so a reader that does not keep up loses
+//   its oldest samples instead of holding write() (reader_losses.hpp says who
+//   missed what). Readers stay KEEP_ALL.
 // batch (the feeds /fahv/_batch/...: up to 64 samples per message, read by the
 // recorder; the reference feed also by the plant and the controller)
-//   as lookahead, with kBatchMaxSamples slots and a 100 ms heartbeat.
+//   as lookahead (writers keep their last kBatchMaxSamples batches), with a
+//   100 ms heartbeat.
 // best_effort (topics the recorder records from a best-effort writer)
 //   best effort, volatile, keep last 1.
 // all
